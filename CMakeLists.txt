@@ -1,0 +1,87 @@
+# panolight: embedded kiosk panorama player with a moving sun patch.
+# Top-level build: finds Debian-packaged dependencies and adds each area's folder.
+cmake_minimum_required(VERSION 3.25)
+project(panolight VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(PANOLIGHT_WERROR "Treat compiler warnings as errors" ON)
+option(PANOLIGHT_SANITIZE "Build with ASan and UBSan" OFF)
+option(PANOLIGHT_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(PANOLIGHT_TESTS "Build the tests" ON)
+option(PANOLIGHT_BENCH "Build the Google Benchmark suites" ON)
+
+# Warnings for our own targets only (never for system headers).
+add_library(pl_warnings INTERFACE)
+target_compile_options(pl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${PANOLIGHT_WERROR}>:-Werror>)
+if(PANOLIGHT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+find_package(OpenImageIO CONFIG REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(GLESV2 REQUIRED IMPORTED_TARGET glesv2)
+
+# Optional backends: each one is left out with a message when its library is missing.
+pkg_check_modules(GBM IMPORTED_TARGET gbm)
+pkg_check_modules(DRM IMPORTED_TARGET libdrm)
+pkg_check_modules(X11 IMPORTED_TARGET x11)
+pkg_check_modules(GPIOD IMPORTED_TARGET libgpiod)
+pkg_check_modules(HIDAPI IMPORTED_TARGET hidapi-hidraw)
+pkg_check_modules(EVDEV IMPORTED_TARGET libevdev)
+pkg_check_modules(UDEV IMPORTED_TARGET libudev)
+pkg_check_modules(SYSTEMD IMPORTED_TARGET libsystemd)
+foreach(dep GBM DRM X11 GPIOD HIDAPI EVDEV UDEV SYSTEMD)
+  if(${dep}_FOUND)
+    message(STATUS "panolight: ${dep} ${${dep}_VERSION} found, backend enabled")
+  else()
+    message(STATUS "panolight: ${dep} not found, its backend is left out")
+  endif()
+endforeach()
+set(PANOLIGHT_HAVE_KMS OFF)
+if(GBM_FOUND AND DRM_FOUND)
+  set(PANOLIGHT_HAVE_KMS ON)
+endif()
+
+# Includes are rooted at the two source trees: "geometry/beam.h", "display/display.h".
+include_directories(${CMAKE_SOURCE_DIR}/firmware_app ${CMAKE_SOURCE_DIR}/platform ${CMAKE_BINARY_DIR}/generated)
+
+set(PANOLIGHT_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
+set(PANOLIGHT_CONTENT_DIR ${CMAKE_SOURCE_DIR}/content)
+
+if(PANOLIGHT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(PANOLIGHT_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Libraries, in data-flow order. Each folder owns its CMakeLists.txt.
+foreach(dir firmware_app/geometry firmware_app/control platform/input platform/display
+            firmware_app/render firmware_app/app firmware_app platform/deploy)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(PANOLIGHT_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()

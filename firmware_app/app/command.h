@@ -1,0 +1,32 @@
+// command.h: how a subcommand (render, lightmap, quads, run, bench, check-config) plugs into
+// main.cpp. Each cmd_*.cpp registers itself with PL_COMMAND, so main.cpp needs no list.
+// Exit codes (documented in the README): 0 ok, 1 bad input or runtime failure, 2 usage error.
+#pragma once
+#include <functional>
+#include <vector>
+
+namespace CLI { class App; }
+
+namespace pl {
+
+enum ExitCode { exit_ok = 0, exit_failure = 1, exit_usage = 2 };
+
+// Adds the subcommand's options to `sub` and returns what runs it once the line is parsed.
+using CommandRun = std::function<int()>;
+using CommandSetup = CommandRun (*)(CLI::App& sub);
+
+struct CommandInfo {
+    const char* name;
+    const char* help;
+    CommandSetup setup;
+};
+
+bool register_command(const CommandInfo& info);
+const std::vector<CommandInfo>& registered_commands();
+
+} // namespace pl
+
+#define PL_COMMAND_CAT2(a, b) a##b
+#define PL_COMMAND_CAT(a, b) PL_COMMAND_CAT2(a, b)
+#define PL_COMMAND(name, help, setup) \
+    static const bool PL_COMMAND_CAT(pl_command_registered_, __LINE__) = ::pl::register_command({name, help, setup})

@@ -1,0 +1,59 @@
+// scene.h: the room a panorama shows, as plain data. Loaded from a scene TOML file
+// (see docs/scene-format.md); every distance is in metres in the frame of projection.h.
+#pragma once
+#include <string>
+#include <vector>
+#include <glm/glm.hpp>
+#include "geometry/projection.h"
+
+namespace pl {
+
+// The six faces of the room box, named by the coordinate they fix.
+enum class Face { x_min, x_max, y_min, y_max, z_min, z_max }; // y_min = floor, y_max = ceiling
+const char* face_name(Face face);
+
+struct Room {
+    glm::dvec3 min{-2.0, -1.5, -2.0};
+    glm::dvec3 max{2.0, 1.0, 2.0};
+};
+
+// A convex planar polygon lying in one face of the room, corners in order.
+struct Window {
+    std::vector<glm::dvec3> corners;
+    Face face = Face::z_min; // derived by the loader
+};
+
+enum class LightType { sun, point };
+
+struct Light {
+    LightType type = LightType::sun;
+    double azimuth_deg = 180.0;     // sun: where the sun is, seen from the eye (same azimuth as phi)
+    double elevation_deg = 10.0;    // sun: above the horizon, degrees
+    glm::dvec3 position{0.0, 0.8, 3.0}; // point light position
+};
+
+// Unit vector from the eye toward the sun: (cos el sin az, sin el, -cos el cos az).
+glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg);
+
+struct Panorama {
+    std::string image;          // absolute or relative to the working directory (resolved by the loader)
+    PanoramaFrame frame;
+};
+
+struct Scene {
+    std::string path;           // the scene file it came from
+    Panorama panorama;
+    Room room;
+    std::vector<Window> windows;
+    Light light;
+};
+
+// Loads and validates a scene file. On failure returns false and sets `error` to one line
+// "FILE:LINE: key 'a.b': reason". Never throws.
+bool load_scene(const std::string& path, Scene* out, std::string* error);
+// Same, from text already in memory (`path` is used for messages and to resolve the image).
+// `check_image` = false skips the image file's existence check (fuzzing, tests).
+bool parse_scene(const std::string& text, const std::string& path, Scene* out, std::string* error,
+                 bool check_image = true);
+
+} // namespace pl
