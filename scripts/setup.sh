@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# setup.sh: installs panolight's build and test dependencies from Debian (apt-get) and builds it.
+# Usage: scripts/setup.sh [--no-build] [--build-dir DIR] [--preset NAME]
+# Safe to run again: apt-get skips what is installed, CMake rebuilds only what changed.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build_dir="$here/build"
+do_build=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-build) do_build=0 ;;
+    --build-dir) build_dir="$2"; shift ;;
+    *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+# Build tools and libraries (-dev), the Mesa runtime for headless EGL (llvmpipe), Xvfb for the
+# X11 tests, and the tools the tests and content generator use.
+packages=(
+  build-essential cmake ninja-build pkg-config clang
+  libegl-dev libgles-dev libgbm-dev libdrm-dev libegl-mesa0 libgl1-mesa-dri libgles2
+  libopenimageio-dev openimageio-tools libglm-dev libtomlplusplus-dev libcli11-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libgpiod-dev gpiod libhidapi-dev libevdev-dev libudev-dev libsystemd-dev libx11-dev
+  xvfb xauth x11-apps imagemagick python3 python3-numpy python3-pil systemd dpkg-dev file
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup.sh: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$do_build" = 1 ]; then
+  cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake --build "$build_dir" -j"$(nproc)"
+fi
