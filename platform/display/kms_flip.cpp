@@ -1,0 +1,83 @@
+// kms_flip.cpp: the pure page-flip state machine (see kms_flip.h).
+#include "display/kms_flip.h"
+
+#include <cerrno>
+#include <cstring>
+
+namespace pl {
+
+bool flip_ready(const FlipMachine& m) { return m.state == FlipMachine::State::idle; }
+
+FlipOutcome flip_queued(FlipMachine& m, FlipBuffer buffer, int err, int64_t now_ns) {
+    FlipOutcome out;
+    if (m.state != FlipMachine::State::idle) {
+        // The caller broke the contract (present() while !ready_for_frame()); the kernel would
+        // have refused too. Keep the queued flip, drop this frame.
+        out.release = buffer;
+        out.error = "page flip queued while another one is pending";
+        ++m.dropped;
+        return out;
+    }
+    if (err == 0) {
+        m.state = FlipMachine::State::pending;
+        m.pending = buffer;
+        m.queued_ns = now_ns;
+        m.consecutive_busy = 0;
+        return out;
+    }
+    out.release = buffer;
+    ++m.dropped;
+    if (err == EBUSY) {
+        // The kernel still has a flip of ours in flight (e.g. right after a modeset): drop
+        // this frame and try again with the next one.
+        if (++m.consecutive_busy >= kFlipMaxConsecutiveBusy)
+            out.error = "page flip refused with EBUSY " + std::to_string(m.consecutive_busy) + " times in a row";
+        return out;
+    }
+    if (err == EACCES || err == EPERM)
+        out.error = "page flip failed: lost DRM master (another compositor or a VT switch?)";
+    else
+        out.error = std::string("page flip failed: ") + std::strerror(err);
+    return out;
+}
+
+static FlipOutcome complete(FlipMachine& m, int64_t timestamp_ns) {
+    FlipOutcome out;
+    out.release = m.shown;
+    m.shown = m.pending;
+    m.pending = 0;
+    m.state = FlipMachine::State::idle;
+    m.last_present_ns = timestamp_ns;
+    ++m.flips;
+    return out;
+}
+
+FlipOutcome flip_completed(FlipMachine& m, int64_t timestamp_ns) {
+    if (m.state != FlipMachine::State::pending) {
+        ++m.stray_events; // e.g. the event of a flip already given up by flip_check_timeout
+        return {};
+    }
+    return complete(m, timestamp_ns);
+}
+
+FlipOutcome flip_modeset_done(FlipMachine& m, FlipBuffer buffer, int64_t now_ns) {
+    FlipOutcome out;
+    if (m.state != FlipMachine::State::idle) {
+        out.release = buffer;
+        out.error = "modeset while a page flip is pending";
+        return out;
+    }
+    out.release = m.shown;
+    m.shown = buffer;
+    m.last_present_ns = now_ns;
+    m.consecutive_busy = 0;
+    return out;
+}
+
+FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_ns) {
+    if (m.state != FlipMachine::State::pending || now_ns - m.queued_ns < timeout_ns) return {};
+    ++m.timeouts;
+    return complete(m, now_ns);
+}
+
+} // namespace pl

@@ -1,0 +1,48 @@
+// kms_flip.h: the page-flip state machine, pure so that it is tested alone. Buffers are opaque
+// tokens (the display uses the gbm_bo pointer). Double buffering: one buffer on screen, at most
+// one queued for the next vblank; a new frame is drawn only once the queued flip completed.
+//
+//   idle --queue ok--> pending --flip event--> idle (previous on-screen buffer released)
+//   idle --EBUSY-----> idle (frame dropped, its buffer released; too many in a row = error)
+//   idle --other errno-> idle + error (buffer released)
+//   pending --no event for timeout_ns--> idle (treated as shown: never wedge the kiosk)
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace pl {
+
+using FlipBuffer = uintptr_t; // 0 = none
+
+struct FlipMachine {
+    enum class State { idle, pending };
+    State state = State::idle;
+    FlipBuffer shown = 0;   // on screen now
+    FlipBuffer pending = 0; // queued, on screen after the next vblank
+    int64_t queued_ns = 0;
+    int64_t last_present_ns = 0; // CLOCK_MONOTONIC of the last completed flip or modeset
+    int consecutive_busy = 0;
+    uint64_t flips = 0, dropped = 0, stray_events = 0, timeouts = 0;
+};
+
+inline constexpr int kFlipMaxConsecutiveBusy = 120; // about 2 s of frames at 60 Hz
+
+// What the caller must do after an event: give `release` back to the GBM surface, and fail
+// present() with `error` when it is not empty.
+struct FlipOutcome {
+    FlipBuffer release = 0;
+    std::string error;
+};
+
+bool flip_ready(const FlipMachine& m); // a new frame may be drawn and queued
+
+// The result of the kernel call that queued `buffer` (0 or an errno).
+FlipOutcome flip_queued(FlipMachine& m, FlipBuffer buffer, int err, int64_t now_ns);
+// The flip event arrived; timestamp_ns is the vblank time the kernel reports.
+FlipOutcome flip_completed(FlipMachine& m, int64_t timestamp_ns);
+// A blocking modeset put `buffer` on screen (first frame, hotplug). Call only when idle.
+FlipOutcome flip_modeset_done(FlipMachine& m, FlipBuffer buffer, int64_t now_ns);
+// Periodic check: a flip pending longer than timeout_ns is treated as completed at now_ns.
+FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_ns);
+
+} // namespace pl
