@@ -14,7 +14,7 @@ if(NOT TARGET pl_kms_logic)
   target_link_libraries(pl_kms_logic PRIVATE pl_warnings)
 endif()
 
-if(PANOLIGHT_HAVE_KMS AND TARGET pl_display)
+if(PANOLIGHT_HAVE_KMS AND TARGET pl_display AND EXISTS ${CMAKE_CURRENT_LIST_DIR}/display_kms.cpp)
   target_sources(pl_display PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/display_kms.cpp
     ${CMAKE_CURRENT_LIST_DIR}/kms_device_drm.cpp
