@@ -54,12 +54,21 @@ Highlight compute_highlight(const Scene& scene, const Light& light, Method metho
 // The beam through one window: a point P inside the room is lit iff dot(n, P) + d >= 0 for every
 // plane. Planes are normalised. These are what the `exact` shader receives as uniforms.
 struct BeamPlane { glm::dvec3 n; double d; };
+// The window-plane passes exactly through the window, so a point on the window's own face gives 0
+// there; such points (texels that look out through the window, or at its wall) are never lit:
+// test the face the view ray hit against `face` (the oracle does) or, in float, offset that
+// plane's d by a small epsilon.
 struct Beam {
     int window;
     std::vector<BeamPlane> planes;  // window-plane (room side) first, then one per window edge
+    Face face = Face::z_min;        // the window's face: never lit by this beam
 };
 // Empty when the light cannot shine through (behind the wall, in its plane, inside the room).
 std::vector<Beam> light_beams(const Scene& scene, const Light& light);
+
+// True when room point `p`, found on face `hit_face` by a view ray from the eye, is inside `beam`
+// (all planes >= 0, and `hit_face` is not the window's own face).
+bool beam_contains(const Beam& beam, const glm::dvec3& p, Face hit_face);
 
 // CPU oracle: 255 where texel (i, j)'s centre sees a lit room point, 0 elsewhere. Row-major,
 // row 0 at the top, width * height bytes.

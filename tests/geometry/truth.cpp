@@ -1,0 +1,52 @@
+// truth.cpp: see truth.h.
+#include "truth.h"
+#include <filesystem>
+#include <OpenImageIO/imageio.h>
+
+namespace pl::test {
+
+const char* const kTruthCases[9] = {"straight", "corner", "floor_cyl", "floor_sph", "grazing",
+                                    "point_close", "point_far", "ceiling", "corner_4k"};
+
+std::string truth_dir() {
+    const std::string d = PANOLIGHT_TRUTH_DIR;
+    std::error_code ec;
+    return std::filesystem::is_directory(d + "/straight", ec) ? d : std::string();
+}
+
+bool read_gray(const std::string& path, GrayImage* out, std::string* error) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        *error = path + ": " + OIIO::geterror();
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    out->width = spec.width;
+    out->height = spec.height;
+    out->pixels.assign(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height), 0);
+    if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, out->pixels.data())) {
+        *error = path + ": " + in->geterror();
+        return false;
+    }
+    return true;
+}
+
+MaskCompare compare_masks(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+    MaskCompare c;
+    const size_t n = std::min(a.size(), b.size());
+    for (size_t k = 0; k < n; ++k) {
+        const bool x = a[k] != 0, y = b[k] != 0;
+        c.both += x && y;
+        c.only_a += x && !y;
+        c.only_b += !x && y;
+    }
+    return c;
+}
+
+bool load_truth_case(const std::string& name, Scene* scene, GrayImage* mask, std::string* error) {
+    const std::string dir = truth_dir() + "/" + name;
+    if (!load_scene(dir + "/scene.toml", scene, error)) return false;
+    return read_gray(dir + "/mask.png", mask, error);
+}
+
+} // namespace pl::test
