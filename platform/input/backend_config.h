@@ -1,0 +1,48 @@
+// backend_config.h: each backend's settings, parsed from its spec string by pure functions so
+// that spec errors are tested without devices. Internal to pl_input (and its tests).
+#pragma once
+#include <memory>
+#include <string>
+
+#include "input/hid_descriptor.h"
+#include "input/input.h"
+#include "input/quadrature.h"
+
+namespace pl {
+
+struct GpioConfig {
+    std::string chip;      // "/dev/gpiochip0" (a path) or a chip label such as "pinctrl-bcm2711"
+    std::string a, b, sw;  // line names or decimal offsets; sw empty: no button
+    EncoderConfig encoder;
+};
+
+struct HidConfig {
+    int vid = -1, pid = -1;                       // -1: any
+    HidKnobKind kind = HidKnobKind::automatic;    // usage=...
+    std::string path;                             // /dev/hidrawN
+    int per_detent = 0;                           // 0: automatic
+};
+
+struct EvdevConfig {
+    std::string path;       // /dev/input/eventN
+    std::string name;       // or a substring of the device name
+};
+
+// Applies one encoder key (steps, rest, debounce_us, sw_active, reverse) to *config.
+// Returns false with *error "key 'steps': must be 4, 2 or 1" on a bad value; sets *known=false
+// (and returns true) when the key is not an encoder key.
+bool apply_encoder_option(const std::string& key, const std::string& value, EncoderConfig* config,
+                          bool* known, std::string* error);
+
+bool parse_gpio_config(const InputSpec& spec, const InputOptions& options, GpioConfig* out, std::string* error);
+bool parse_hid_config(const InputSpec& spec, HidConfig* out, std::string* error);
+bool parse_evdev_config(const InputSpec& spec, EvdevConfig* out, std::string* error);
+
+// Backend constructors (input_open.cpp dispatches to them). Each returns null with *error set.
+std::unique_ptr<InputBackend> open_gpio_input(const GpioConfig& config, const InputOptions& options, std::string* error);
+std::unique_ptr<InputBackend> open_hid_input(const HidConfig& config, const InputOptions& options, std::string* error);
+std::unique_ptr<InputBackend> open_evdev_input(const EvdevConfig& config, const InputOptions& options, std::string* error);
+std::unique_ptr<InputBackend> open_keyboard_input(const InputOptions& options);
+std::unique_ptr<InputBackend> open_mock_input(const std::string& file, const InputOptions& options, std::string* error);
+
+} // namespace pl

@@ -1,0 +1,412 @@
+// backend_gpio.cpp: a quadrature encoder (+ optional push button) on GPIO lines through
+// libgpiod. One adapter, two implementations chosen at compile time from libgpiod's
+// pkg-config version: v1 (1.6, Debian 12 / Raspberry Pi OS bookworm; one event fd per line)
+// and v2 (2.x, Debian 13; one request, one fd, edge-event buffer, kernel debounce, seqnos).
+// Everything above the system calls (decoding, debounce, v1 merge) lives in quadrature.cpp.
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/epoll.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+#include <gpiod.h>
+
+#include "app/log.h"
+#include "input/backend_config.h"
+
+namespace pl {
+
+namespace {
+
+// v1 only: an edge is fed once every line's queue has been read past its time, so edges of A
+// and B read fd by fd still reach the decoder in timestamp order (see merge_line_edges).
+constexpr int64_t kMergeWindowNs = 2'000'000;
+
+bool parse_offset(const std::string& s, unsigned* out) {
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 6) return false;
+    *out = unsigned(std::strtoul(s.c_str(), nullptr, 10));
+    return true;
+}
+
+// /dev/gpiochip* in name order.
+std::vector<std::string> list_gpiochips() {
+    std::vector<std::string> paths;
+    if (DIR* d = opendir("/dev")) {
+        while (dirent* e = readdir(d))
+            if (std::strncmp(e->d_name, "gpiochip", 8) == 0) paths.push_back(std::string("/dev/") + e->d_name);
+        closedir(d);
+    }
+    std::sort(paths.begin(), paths.end());
+    return paths;
+}
+
+struct LineIds {
+    unsigned offset[3] = {0, 0, 0}; // a, b, sw
+    int count = 2;
+};
+
+#if PL_GPIOD_V2
+// ---------------------------------------------------------------- libgpiod v2
+class GpioLines {
+public:
+    ~GpioLines() { close(-1); }
+    bool open(const GpioConfig& c, const std::string& consumer, int epfd, std::string* error) {
+        chip_ = open_chip(c.chip, error);
+        if (!chip_) return false;
+        LineIds ids;
+        if (!find_line(c.a, &ids.offset[0], error) || !find_line(c.b, &ids.offset[1], error)) return fail();
+        if (!c.sw.empty()) {
+            if (!find_line(c.sw, &ids.offset[2], error)) return fail();
+            ids.count = 3;
+        }
+        gpiod_line_settings* ab = gpiod_line_settings_new();
+        gpiod_line_settings* sw = gpiod_line_settings_new();
+        gpiod_line_config* lc = gpiod_line_config_new();
+        gpiod_request_config* rc = gpiod_request_config_new();
+        bool ok = ab && sw && lc && rc;
+        if (ok) {
+            for (gpiod_line_settings* s : {ab, sw}) {
+                gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_INPUT);
+                gpiod_line_settings_set_edge_detection(s, GPIOD_LINE_EDGE_BOTH);
+                gpiod_line_settings_set_event_clock(s, GPIOD_LINE_CLOCK_MONOTONIC);
+            }
+            // The kernel debounces the button (in hardware where the chip can, else in
+            // software); A and B stay raw because the quadrature table handles their bounce.
+            gpiod_line_settings_set_debounce_period_us(sw, static_cast<unsigned long>(c.encoder.debounce_ns / 1000));
+            ok = gpiod_line_config_add_line_settings(lc, ids.offset, 2, ab) == 0 &&
+                 (ids.count < 3 || gpiod_line_config_add_line_settings(lc, &ids.offset[2], 1, sw) == 0);
+            gpiod_request_config_set_consumer(rc, consumer.c_str());
+            gpiod_request_config_set_event_buffer_size(rc, 1024);
+            if (ok) request_ = gpiod_chip_request_lines(chip_, rc, lc);
+            ok = ok && request_ != nullptr;
+        }
+        const int saved = errno;
+        gpiod_request_config_free(rc);
+        gpiod_line_config_free(lc);
+        gpiod_line_settings_free(sw);
+        gpiod_line_settings_free(ab);
+        if (!ok) {
+            *error = "gpio: cannot request lines on " + c.chip + ": " + std::strerror(saved);
+            return fail();
+        }
+        buffer_ = gpiod_edge_event_buffer_new(64);
+        if (!buffer_) {
+            *error = "gpio: cannot allocate the edge event buffer";
+            return fail();
+        }
+        ids_ = ids;
+        const int fd = gpiod_line_request_get_fd(request_);
+        fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+        epoll_event ev{};
+        ev.events = EPOLLIN;
+        ev.data.fd = fd;
+        if (epoll_ctl(epfd, EPOLL_CTL_ADD, fd, &ev) != 0) {
+            *error = std::string("gpio: epoll_ctl: ") + std::strerror(errno);
+            return fail();
+        }
+        have_seqno_ = false;
+        return true;
+    }
+    void close(int epfd) {
+        if (request_ && epfd >= 0) epoll_ctl(epfd, EPOLL_CTL_DEL, gpiod_line_request_get_fd(request_), nullptr);
+        if (buffer_) gpiod_edge_event_buffer_free(buffer_);
+        if (request_) gpiod_line_request_release(request_);
+        if (chip_) gpiod_chip_close(chip_);
+        buffer_ = nullptr;
+        request_ = nullptr;
+        chip_ = nullptr;
+    }
+    int level(int index) const {
+        if (index >= ids_.count) return -1;
+        return gpiod_line_request_get_value(request_, ids_.offset[index]) == GPIOD_LINE_VALUE_ACTIVE ? 1 : 0;
+    }
+    // Reads every pending edge (already in kernel order). False: the device is gone.
+    bool read(std::vector<LineEdge>* out, uint64_t* lost) {
+        for (;;) {
+            const int n = gpiod_line_request_read_edge_events(request_, buffer_, 64);
+            if (n < 0) return errno == EAGAIN || errno == EWOULDBLOCK;
+            for (int k = 0; k < n; ++k) {
+                gpiod_edge_event* e = gpiod_edge_event_buffer_get_event(buffer_, static_cast<unsigned long>(k));
+                const unsigned long seq = gpiod_edge_event_get_global_seqno(e);
+                if (have_seqno_ && seq > last_seqno_ + 1) *lost += seq - last_seqno_ - 1; // kernel fifo overflow
+                last_seqno_ = seq;
+                have_seqno_ = true;
+                const unsigned off = gpiod_edge_event_get_line_offset(e);
+                LineEdge edge;
+                edge.line = off == ids_.offset[0] ? EncoderLine::a : off == ids_.offset[1] ? EncoderLine::b : EncoderLine::sw;
+                edge.level = gpiod_edge_event_get_event_type(e) == GPIOD_EDGE_EVENT_RISING_EDGE ? 1 : 0;
+                edge.t_ns = static_cast<int64_t>(gpiod_edge_event_get_timestamp_ns(e));
+                out->push_back(edge);
+            }
+            if (n < 64) return true;
+        }
+    }
+    static constexpr bool needs_merge = false;
+
+private:
+    bool fail() {
+        close(-1);
+        return false;
+    }
+    gpiod_chip* open_chip(const std::string& name, std::string* error) {
+        if (!name.empty() && name[0] == '/') {
+            gpiod_chip* chip = gpiod_chip_open(name.c_str());
+            if (!chip) *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+            return chip;
+        }
+        for (const std::string& path : list_gpiochips()) {
+            gpiod_chip* chip = gpiod_chip_open(path.c_str());
+            if (!chip) continue;
+            gpiod_chip_info* info = gpiod_chip_get_info(chip);
+            const bool match = info && (name == gpiod_chip_info_get_label(info) || name == gpiod_chip_info_get_name(info));
+            if (info) {
+                num_lines_ = static_cast<unsigned>(gpiod_chip_info_get_num_lines(info));
+                gpiod_chip_info_free(info);
+            }
+            if (match) return chip;
+            gpiod_chip_close(chip);
+        }
+        *error = "gpio: no gpiochip with label '" + name + "'";
+        return nullptr;
+    }
+    bool find_line(const std::string& name, unsigned* offset, std::string* error) {
+        if (parse_offset(name, offset)) return true;
+        const int off = gpiod_chip_get_line_offset_from_name(chip_, name.c_str());
+        if (off < 0) {
+            *error = "gpio: no line named '" + name + "'";
+            return false;
+        }
+        *offset = static_cast<unsigned>(off);
+        return true;
+    }
+    gpiod_chip* chip_ = nullptr;
+    gpiod_line_request* request_ = nullptr;
+    gpiod_edge_event_buffer* buffer_ = nullptr;
+    LineIds ids_;
+    unsigned num_lines_ = 0;
+    bool have_seqno_ = false;
+    unsigned long last_seqno_ = 0;
+};
+#else
+// ---------------------------------------------------------------- libgpiod v1
+class GpioLines {
+public:
+    ~GpioLines() { close(-1); }
+    bool open(const GpioConfig& c, const std::string& consumer, int epfd, std::string* error) {
+        epfd_ = epfd;
+        chip_ = open_chip(c.chip, error);
+        if (!chip_) return false;
+        const std::string* names[3] = {&c.a, &c.b, &c.sw};
+        count_ = c.sw.empty() ? 2 : 3;
+        for (int k = 0; k < count_; ++k) {
+            lines_[k] = find_line(*names[k], error);
+            if (!lines_[k]) return fail();
+        }
+        for (int k = 0; k < count_; ++k) {
+            if (gpiod_line_request_both_edges_events(lines_[k], consumer.c_str()) != 0) {
+                *error = "gpio: cannot request line '" + *names[k] + "' for edge events: " + std::strerror(errno);
+                return fail();
+            }
+            const int fd = gpiod_line_event_get_fd(lines_[k]);
+            fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) | O_NONBLOCK);
+            epoll_event ev{};
+            ev.events = EPOLLIN;
+            ev.data.u32 = static_cast<uint32_t>(k);
+            if (epoll_ctl(epfd, EPOLL_CTL_ADD, fd, &ev) != 0) {
+                *error = std::string("gpio: epoll_ctl: ") + std::strerror(errno);
+                return fail();
+            }
+            fds_[k] = fd;
+        }
+        return true;
+    }
+    void close(int epfd) {
+        for (int k = 0; k < 3; ++k) {
+            if (fds_[k] >= 0 && epfd >= 0) epoll_ctl(epfd, EPOLL_CTL_DEL, fds_[k], nullptr);
+            fds_[k] = -1;
+            lines_[k] = nullptr;
+        }
+        if (chip_) gpiod_chip_close(chip_); // releases the requested lines too
+        chip_ = nullptr;
+    }
+    int level(int index) const {
+        if (index >= count_ || !lines_[index]) return -1;
+        return gpiod_line_get_value(lines_[index]) > 0 ? 1 : 0;
+    }
+    // Reads every pending edge of each line, fd by fd (ordered per line only). False: gone.
+    bool read(std::vector<LineEdge>* out, uint64_t* lost) {
+        (void)lost; // the v1 uAPI has no sequence numbers: overflow shows as invalid transitions
+        gpiod_line_event events[16];
+        for (int k = 0; k < count_; ++k) {
+            for (;;) {
+                const int n = gpiod_line_event_read_fd_multiple(fds_[k], events, 16);
+                if (n < 0) {
+                    if (errno == EAGAIN || errno == EWOULDBLOCK) break;
+                    return false;
+                }
+                for (int i = 0; i < n; ++i) {
+                    LineEdge e;
+                    e.line = static_cast<EncoderLine>(k);
+                    e.level = events[i].event_type == GPIOD_LINE_EVENT_RISING_EDGE ? 1 : 0;
+                    // Linux >= 5.7 stamps v1 line events with CLOCK_MONOTONIC.
+                    e.t_ns = int64_t(events[i].ts.tv_sec) * 1'000'000'000 + events[i].ts.tv_nsec;
+                    out->push_back(e);
+                }
+                if (n < 16) break;
+            }
+        }
+        return true;
+    }
+    static constexpr bool needs_merge = true;
+
+private:
+    bool fail() {
+        close(epfd_);
+        return false;
+    }
+    gpiod_chip* open_chip(const std::string& name, std::string* error) {
+        if (!name.empty() && name[0] == '/') {
+            gpiod_chip* chip = gpiod_chip_open(name.c_str());
+            if (!chip) *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+            return chip;
+        }
+        for (const std::string& path : list_gpiochips()) {
+            gpiod_chip* chip = gpiod_chip_open(path.c_str());
+            if (!chip) continue;
+            if (name == gpiod_chip_label(chip) || name == gpiod_chip_name(chip)) return chip;
+            gpiod_chip_close(chip);
+        }
+        *error = "gpio: no gpiochip with label '" + name + "'";
+        return nullptr;
+    }
+    gpiod_line* find_line(const std::string& name, std::string* error) {
+        unsigned offset = 0;
+        gpiod_line* line = nullptr;
+        if (parse_offset(name, &offset)) {
+            if (offset < gpiod_chip_num_lines(chip_)) line = gpiod_chip_get_line(chip_, offset);
+        } else {
+            line = gpiod_chip_find_line(chip_, name.c_str());
+        }
+        if (!line) *error = "gpio: no line '" + name + "' on chip " + gpiod_chip_name(chip_);
+        return line;
+    }
+    gpiod_chip* chip_ = nullptr;
+    gpiod_line* lines_[3] = {nullptr, nullptr, nullptr};
+    int fds_[3] = {-1, -1, -1};
+    int count_ = 2;
+    int epfd_ = -1;
+};
+#endif
+
+class GpioInput final : public InputBackend {
+public:
+    GpioInput(const GpioConfig& config, const InputOptions& options, int epfd)
+        : config_(config), options_(options), epfd_(epfd), encoder_(config.encoder) {}
+    ~GpioInput() override {
+        lines_.close(epfd_);
+        ::close(epfd_);
+    }
+    bool start(std::string* error) {
+        if (!lines_.open(config_, options_.consumer, epfd_, error)) return false;
+        open_ = true;
+        encoder_.start(lines_.level(0), lines_.level(1), lines_.level(2), monotonic_now_ns());
+        PL_INFO("input: gpio encoder on %s (a=%s b=%s%s%s), %d edges/detent, libgpiod %s", config_.chip.c_str(),
+                config_.a.c_str(), config_.b.c_str(), config_.sw.empty() ? "" : " sw=", config_.sw.c_str(),
+                config_.encoder.quadrature.edges_per_detent, PL_GPIOD_V2 ? "v2" : "v1");
+        return true;
+    }
+    const char* name() const override { return "gpio"; }
+    int fd() const override { return epfd_; }
+    int64_t next_deadline_ns() const override {
+        if (!open_) return retry_at_;
+        int64_t d = encoder_.next_deadline();
+        if (!pending_.empty()) {
+            const int64_t m = pending_.back().t_ns + kMergeWindowNs;
+            d = d < 0 ? m : std::min(d, m);
+        }
+        return d;
+    }
+    void dispatch(int64_t now_ns, std::vector<InputEvent>* out) override {
+        if (!open_) {
+            if (now_ns < retry_at_) return;
+            std::string error;
+            if (!lines_.open(config_, options_.consumer, epfd_, &error)) {
+                retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+                return;
+            }
+            open_ = true;
+            ++reconnects_;
+            PL_INFO("input: gpio encoder on %s is back", config_.chip.c_str());
+            out->push_back({InputEventType::connected, 0, now_ns});
+            encoder_.start(lines_.level(0), lines_.level(1), lines_.level(2), now_ns);
+        }
+        epoll_event evs[4];
+        const int n = epoll_wait(epfd_, evs, 4, 0);
+        bool hangup = false;
+        for (int k = 0; k < n; ++k) hangup = hangup || (evs[k].events & (EPOLLHUP | EPOLLERR));
+        const int64_t read_start = monotonic_now_ns();
+        if (!lines_.read(&pending_, &lost_) || hangup) {
+            lose(now_ns, out);
+            return;
+        }
+        std::vector<LineEdge> ready;
+        if (GpioLines::needs_merge) merge_line_edges(&pending_, read_start - kMergeWindowNs, &ready);
+        else ready.swap(pending_);
+        for (const LineEdge& e : ready) encoder_.edge(e.line, e.level, e.t_ns, out);
+        encoder_.poll(now_ns, out);
+    }
+    InputHealth health() const override {
+        InputHealth h;
+        h.invalid_transitions = encoder_.decoder().invalid_transitions();
+        h.bounces_rejected = encoder_.bounces_rejected();
+        h.lost_events = lost_;
+        h.reconnects = reconnects_;
+        return h;
+    }
+    bool connected() const override { return open_; }
+
+private:
+    void lose(int64_t now_ns, std::vector<InputEvent>* out) {
+        PL_WARN("input: gpio encoder on %s lost (%s); retrying every %d ms", config_.chip.c_str(), std::strerror(errno),
+                options_.reopen_interval_ms);
+        lines_.close(epfd_);
+        open_ = false;
+        pending_.clear();
+        encoder_.lose(now_ns, out);
+        out->push_back({InputEventType::lost, 0, now_ns});
+        retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+    }
+    GpioConfig config_;
+    InputOptions options_;
+    int epfd_;
+    GpioLines lines_;
+    EncoderCore encoder_;
+    std::vector<LineEdge> pending_;
+    bool open_ = false;
+    int64_t retry_at_ = -1;
+    uint64_t lost_ = 0;
+    uint64_t reconnects_ = 0;
+};
+
+} // namespace
+
+std::unique_ptr<InputBackend> open_gpio_input(const GpioConfig& config, const InputOptions& options, std::string* error) {
+    if (!valid_quadrature_config(config.encoder.quadrature)) {
+        *error = "gpio: invalid step mode or rest state";
+        return nullptr;
+    }
+    const int epfd = epoll_create1(EPOLL_CLOEXEC);
+    if (epfd < 0) {
+        *error = std::string("gpio: epoll_create1: ") + std::strerror(errno);
+        return nullptr;
+    }
+    auto backend = std::make_unique<GpioInput>(config, options, epfd);
+    if (!backend->start(error)) return nullptr;
+    return backend;
+}
+
+} // namespace pl
