@@ -1,0 +1,580 @@
+// config.cpp: reads panolight.toml with toml++ and checks every key against a fixed schema,
+// collecting all problems with their source lines instead of stopping at the first one.
+#include "app/config.h"
+
+#include <sys/stat.h>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace pl {
+namespace {
+
+std::string fmt_num(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+bool path_exists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+std::string dir_of(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+// Relative paths in the file are relative to the file's folder, so a config works from anywhere.
+std::string resolve(const std::string& base_file, const std::string& p) {
+    if (p.empty() || p[0] == '/') return p;
+    return dir_of(base_file) + p;
+}
+
+// Reads one file's tables; every problem goes to `errors` as "FILE:LINE: key 'a.b': reason".
+class Reader {
+public:
+    Reader(std::string file, std::vector<std::string>* errors, std::vector<std::string>* warnings)
+        : file_(std::move(file)), errors_(errors), warnings_(warnings) {}
+
+    int error_count() const { return count_; }
+
+    void error(const toml::source_region& where, const std::string& key, const std::string& why) {
+        ++count_;
+        if (errors_) errors_->push_back(line(where) + "key '" + key + "': " + why);
+    }
+    void warn(const toml::source_region& where, const std::string& key, const std::string& why) {
+        if (warnings_) warnings_->push_back(line(where) + "warning: key '" + key + "': " + why);
+    }
+    void parse_error(const toml::source_region& where, const std::string& why) {
+        ++count_;
+        if (errors_) errors_->push_back(line(where) + "syntax: " + why);
+    }
+
+    // Reports every key of `t` that the schema does not know.
+    void check_keys(const toml::table& t, const std::string& prefix,
+                    std::initializer_list<const char*> known) {
+        for (auto&& [k, v] : t) {
+            bool ok = false;
+            for (const char* name : known) ok = ok || k.str() == name;
+            if (!ok) error(k.source(), prefix + std::string(k.str()), "unknown key");
+        }
+    }
+
+    // A sub-table, or null when absent (a non-table there is an error).
+    const toml::table* table(const toml::table& t, const std::string& prefix, const char* name) {
+        const toml::node* n = t.get(name);
+        if (!n) return nullptr;
+        if (!n->is_table()) {
+            error(n->source(), prefix + name, std::string("must be a table, not ") + type_name(*n));
+            return nullptr;
+        }
+        return n->as_table();
+    }
+
+    // A real number (integers are accepted), finite, in [lo, hi]. False when absent or bad.
+    bool number(const toml::table& t, const std::string& prefix, const char* name, double* out,
+                double lo, double hi) {
+        const toml::node* n = t.get(name);
+        if (!n) return false;
+        double v = 0.0;
+        if (n->is_integer()) v = static_cast<double>(n->as_integer()->get());
+        else if (n->is_floating_point()) v = n->as_floating_point()->get();
+        else return type_error(*n, prefix + name, "a number");
+        if (!std::isfinite(v)) {
+            error(n->source(), prefix + name, "must be a finite number, not " + fmt_num(v));
+            return false;
+        }
+        if (v < lo || v > hi) {
+            error(n->source(), prefix + name,
+                  "must be in [" + fmt_num(lo) + ", " + fmt_num(hi) + "], got " + fmt_num(v));
+            return false;
+        }
+        *out = v;
+        return true;
+    }
+
+    bool integer(const toml::table& t, const std::string& prefix, const char* name, int64_t* out,
+                 int64_t lo, int64_t hi) {
+        const toml::node* n = t.get(name);
+        if (!n) return false;
+        if (!n->is_integer()) return type_error(*n, prefix + name, "an integer");
+        const int64_t v = n->as_integer()->get();
+        if (v < lo || v > hi) {
+            error(n->source(), prefix + name,
+                  "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                      std::to_string(v));
+            return false;
+        }
+        *out = v;
+        return true;
+    }
+
+    bool boolean(const toml::table& t, const std::string& prefix, const char* name, bool* out) {
+        const toml::node* n = t.get(name);
+        if (!n) return false;
+        if (!n->is_boolean()) return type_error(*n, prefix + name, "true or false");
+        *out = n->as_boolean()->get();
+        return true;
+    }
+
+    bool string(const toml::table& t, const std::string& prefix, const char* name, std::string* out) {
+        const toml::node* n = t.get(name);
+        if (!n) return false;
+        if (!n->is_string()) return type_error(*n, prefix + name, "a string");
+        *out = n->as_string()->get();
+        return true;
+    }
+
+    bool choice(const toml::table& t, const std::string& prefix, const char* name,
+                std::initializer_list<const char*> choices, std::string* out) {
+        std::string v;
+        if (!string(t, prefix, name, &v)) return false;
+        std::string list;
+        for (const char* c : choices) {
+            if (v == c) {
+                *out = v;
+                return true;
+            }
+            list += list.empty() ? "" : ", ";
+            list += std::string("\"") + c + "\"";
+        }
+        error(t.get(name)->source(), prefix + name, "must be one of " + list + ", got \"" + v + "\"");
+        return false;
+    }
+
+    static const char* type_name(const toml::node& n) {
+        switch (n.type()) {
+        case toml::node_type::table: return "a table";
+        case toml::node_type::array: return "an array";
+        case toml::node_type::string: return "a string";
+        case toml::node_type::integer: return "an integer";
+        case toml::node_type::floating_point: return "a float";
+        case toml::node_type::boolean: return "a boolean";
+        case toml::node_type::date: return "a date";
+        case toml::node_type::time: return "a time";
+        case toml::node_type::date_time: return "a date-time";
+        default: return "nothing";
+        }
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    bool type_error(const toml::node& n, const std::string& key, const char* want) {
+        error(n.source(), key, std::string("must be ") + want + ", not " + type_name(n));
+        return false;
+    }
+    std::string line(const toml::source_region& where) const {
+        return file_ + ":" + std::to_string(where.begin.line) + ": ";
+    }
+
+    std::string file_;
+    std::vector<std::string>* errors_;
+    std::vector<std::string>* warnings_;
+    int count_ = 0;
+};
+
+// "gpiochip0", 17 or "GPIO17": a line is an offset or a name.
+bool gpio_line(Reader& r, const toml::table& t, const std::string& prefix, const char* name,
+               std::string* out) {
+    const toml::node* n = t.get(name);
+    if (!n) return false;
+    if (n->is_integer()) {
+        const int64_t v = n->as_integer()->get();
+        if (v < 0 || v > 1023) {
+            r.error(n->source(), prefix + name, "line offset must be in [0, 1023], got " + std::to_string(v));
+            return false;
+        }
+        *out = std::to_string(v);
+        return true;
+    }
+    if (n->is_string()) {
+        const std::string s = n->as_string()->get();
+        if (s.empty() || s.find_first_of(",= ") != std::string::npos) {
+            r.error(n->source(), prefix + name, "line name must be non-empty without ',', '=' or spaces");
+            return false;
+        }
+        *out = s;
+        return true;
+    }
+    r.error(n->source(), prefix + name,
+            std::string("must be a line offset (integer) or line name (string), not ") + Reader::type_name(*n));
+    return false;
+}
+
+bool spec_value_ok(const std::string& s) { return !s.empty() && s.find_first_of(",") == std::string::npos; }
+
+void warn_missing_device(Reader& r, const toml::table& t, const std::string& key, const char* name,
+                         const std::string& path) {
+    if (path.rfind("/dev/", 0) == 0 && !path_exists(path))
+        r.warn(t.get(name)->source(), key,
+               path + " does not exist now (the run loop reports it when it opens the device)");
+}
+
+std::string hex4(int64_t v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+void read_input(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* in = r.table(root, "", "input");
+    if (!in) return;
+    const std::string p = "input.";
+    r.check_keys(*in, p, {"backend", "spec", "long_press_s", "gpio", "hid", "evdev", "mock"});
+    std::string backend = "auto";
+    const bool has_backend = r.choice(*in, p, "backend", {"auto", "keyboard", "mock", "gpio", "hid", "evdev"}, &backend);
+    r.number(*in, p, "long_press_s", &c->input.long_press_s, 0.1, 10.0);
+
+    std::string spec;
+    const bool has_spec = r.string(*in, p, "spec", &spec);
+    if (has_spec) {
+        static const char* prefixes[] = {"gpio:", "hid:", "evdev:", "mock:"};
+        bool ok = spec == "auto" || spec == "keyboard";
+        for (const char* pre : prefixes) ok = ok || (spec.rfind(pre, 0) == 0 && spec.size() > std::string(pre).size());
+        if (!ok) {
+            r.error(in->get("spec")->source(), p + "spec",
+                    "must be auto, keyboard, gpio:..., hid:..., evdev:... or mock:FILE, got \"" + spec + "\"");
+        } else {
+            c->input.spec = spec;
+            const size_t slash = spec.find("/dev/");
+            if (slash != std::string::npos) {
+                const std::string dev = spec.substr(slash, spec.find(',', slash) - slash);
+                warn_missing_device(r, *in, p + "spec", "spec", dev);
+            }
+        }
+        if (has_backend && backend != "auto")
+            r.error(in->get("backend")->source(), p + "backend",
+                    "give either input.spec or input.backend with its table, not both");
+    }
+
+    // The structured tables. Each one is checked when present, and used when backend names it.
+    const toml::table* gpio = r.table(*in, p, "gpio");
+    const toml::table* hid = r.table(*in, p, "hid");
+    const toml::table* evdev = r.table(*in, p, "evdev");
+    const toml::table* mock = r.table(*in, p, "mock");
+    std::string built;
+    if (gpio) {
+        const std::string g = "input.gpio.";
+        r.check_keys(*gpio, g, {"chip", "a", "b", "sw", "step", "debounce_ms", "active_low"});
+        std::string chip, a, b, sw, step = "full";
+        int64_t debounce = -1;
+        bool active_low = false, has_active_low = false;
+        if (!gpio->get("chip")) {
+            r.error(gpio->source(), g + "chip", "missing (a gpiochip label, name or /dev path)");
+        } else if (r.string(*gpio, g, "chip", &chip)) {
+            if (!spec_value_ok(chip)) r.error(gpio->get("chip")->source(), g + "chip", "must be non-empty without ','");
+            else warn_missing_device(r, *gpio, g + "chip", "chip", chip);
+        }
+        const bool has_a = gpio_line(r, *gpio, g, "a", &a);
+        const bool has_b = gpio_line(r, *gpio, g, "b", &b);
+        if (!gpio->get("a")) r.error(gpio->source(), g + "a", "missing (the encoder's A line)");
+        if (!gpio->get("b")) r.error(gpio->source(), g + "b", "missing (the encoder's B line)");
+        const bool has_sw = gpio_line(r, *gpio, g, "sw", &sw);
+        if (has_a && has_b && a == b) r.error(gpio->get("b")->source(), g + "b", "must differ from a");
+        if (has_sw && ((has_a && sw == a) || (has_b && sw == b)))
+            r.error(gpio->get("sw")->source(), g + "sw", "must differ from a and b");
+        r.choice(*gpio, g, "step", {"full", "half", "quarter"}, &step);
+        r.integer(*gpio, g, "debounce_ms", &debounce, 0, 100);
+        has_active_low = r.boolean(*gpio, g, "active_low", &active_low);
+        built = "gpio:chip=" + chip + ",a=" + a + ",b=" + b;
+        if (has_sw) built += ",sw=" + sw;
+        built += ",step=" + step;
+        if (debounce >= 0) built += ",debounce_ms=" + std::to_string(debounce);
+        if (has_active_low) built += std::string(",active_low=") + (active_low ? "1" : "0");
+        if (backend == "gpio") c->input.spec = built;
+    }
+    if (hid) {
+        const std::string h = "input.hid.";
+        r.check_keys(*hid, h, {"vid", "pid", "usage_page", "usage", "path"});
+        int64_t vid = -1, pid = -1, page = -1, usage = -1;
+        std::string path;
+        r.integer(*hid, h, "vid", &vid, 0, 0xffff);
+        r.integer(*hid, h, "pid", &pid, 0, 0xffff);
+        r.integer(*hid, h, "usage_page", &page, 0, 0xffff);
+        r.integer(*hid, h, "usage", &usage, 0, 0xffff);
+        if (r.string(*hid, h, "path", &path)) {
+            if (!spec_value_ok(path)) r.error(hid->get("path")->source(), h + "path", "must be non-empty without ','");
+            else warn_missing_device(r, *hid, h + "path", "path", path);
+        }
+        if (pid >= 0 && vid < 0) r.error(hid->get("pid")->source(), h + "pid", "needs input.hid.vid too");
+        if (usage >= 0 && page < 0) r.error(hid->get("usage")->source(), h + "usage", "needs input.hid.usage_page too");
+        built = "hid:";
+        std::string sep;
+        auto add = [&](const std::string& kv) { built += sep + kv; sep = ","; };
+        if (vid >= 0) add("vid=" + hex4(vid));
+        if (pid >= 0) add("pid=" + hex4(pid));
+        if (page >= 0) add("usage_page=" + hex4(page));
+        if (usage >= 0) add("usage=" + hex4(usage));
+        if (!path.empty()) add("path=" + path);
+        if (sep.empty()) add("any");
+        if (backend == "hid") c->input.spec = built;
+    }
+    if (evdev) {
+        const std::string e = "input.evdev.";
+        r.check_keys(*evdev, e, {"device", "grab"});
+        std::string device;
+        bool grab = true;
+        if (r.string(*evdev, e, "device", &device)) {
+            if (!spec_value_ok(device)) r.error(evdev->get("device")->source(), e + "device", "must be non-empty without ','");
+            else warn_missing_device(r, *evdev, e + "device", "device", device);
+        } else if (!evdev->get("device")) {
+            r.error(evdev->source(), e + "device", "missing (an event device path, e.g. /dev/input/by-id/...)");
+        }
+        r.boolean(*evdev, e, "grab", &grab);
+        built = "evdev:device=" + device + ",grab=" + (grab ? "1" : "0");
+        if (backend == "evdev") c->input.spec = built;
+    }
+    if (mock) {
+        const std::string m = "input.mock.";
+        r.check_keys(*mock, m, {"file"});
+        std::string file;
+        if (r.string(*mock, m, "file", &file)) {
+            file = resolve(r.file(), file);
+            if (file.empty() || !path_exists(file))
+                r.error(mock->get("file")->source(), m + "file", "no such file: " + file);
+        } else if (!mock->get("file")) {
+            r.error(mock->source(), m + "file", "missing (the mock script)");
+        }
+        if (backend == "mock") c->input.spec = "mock:" + file;
+    }
+    struct Named { const char* name; const toml::table* t; };
+    for (Named n : {Named{"gpio", gpio}, Named{"hid", hid}, Named{"evdev", evdev}, Named{"mock", mock}}) {
+        if (backend == n.name && !n.t && in->get(n.name) == nullptr)
+            r.error(in->get("backend")->source(), p + "backend",
+                    std::string("\"") + n.name + "\" needs an [input." + n.name + "] table");
+        if (n.t && backend != n.name && !has_spec)
+            r.warn(n.t->source(), p + n.name,
+                   std::string("ignored: input.backend is \"") + backend + "\", not \"" + n.name + "\"");
+    }
+    if (!has_spec && (backend == "auto" || backend == "keyboard")) c->input.spec = backend;
+}
+
+void read_display(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* d = r.table(root, "", "display");
+    if (!d) return;
+    const std::string p = "display.";
+    r.check_keys(*d, p, {"backend", "width", "height", "fullscreen", "drm_device", "drm_connector", "drm_mode"});
+    r.choice(*d, p, "backend", {"auto", "kms", "x11", "headless"}, &c->display.backend);
+    int64_t w = c->display.width, h = c->display.height;
+    if (r.integer(*d, p, "width", &w, 16, 16384)) c->display.width = static_cast<int>(w);
+    if (r.integer(*d, p, "height", &h, 16, 16384)) c->display.height = static_cast<int>(h);
+    r.boolean(*d, p, "fullscreen", &c->display.fullscreen);
+    if (r.string(*d, p, "drm_device", &c->display.drm_device) && !c->display.drm_device.empty()) {
+        if (c->display.drm_device[0] != '/')
+            r.error(d->get("drm_device")->source(), p + "drm_device", "must be an absolute path such as /dev/dri/by-path/...");
+        else
+            warn_missing_device(r, *d, p + "drm_device", "drm_device", c->display.drm_device);
+    }
+    r.string(*d, p, "drm_connector", &c->display.drm_connector);
+    if (r.string(*d, p, "drm_mode", &c->display.drm_mode) && !c->display.drm_mode.empty()) {
+        unsigned mw = 0, mh = 0, hz = 0;
+        char tail = 0;
+        const std::string& m = c->display.drm_mode;
+        const bool ok = std::sscanf(m.c_str(), "%ux%u%c", &mw, &mh, &tail) == 2 ||
+                        (std::sscanf(m.c_str(), "%ux%u@%u%c", &mw, &mh, &hz, &tail) == 3 && hz > 0);
+        if (!ok || mw == 0 || mh == 0)
+            r.error(d->get("drm_mode")->source(), p + "drm_mode", "must look like \"1920x1080\" or \"1920x1080@60\", got \"" + m + "\"");
+    }
+}
+
+// "HH:MM" / "HH:MM:SS" strings or a TOML local time, to minutes after midnight.
+bool read_clock(Reader& r, const toml::table& t, const std::string& key, const char* name, double* out) {
+    const toml::node* n = t.get(name);
+    if (!n) return false;
+    int hh = -1, mm = -1;
+    double ss = 0.0;
+    if (n->is_time()) {
+        const toml::time tm = n->as_time()->get();
+        hh = tm.hour; mm = tm.minute; ss = tm.second + tm.nanosecond * 1e-9;
+    } else if (n->is_string()) {
+        const std::string s = n->as_string()->get();
+        int sec = 0;
+        char tail = 0;
+        const int got = std::sscanf(s.c_str(), "%d:%d:%d%c", &hh, &mm, &sec, &tail);
+        if (got == 2 || got == 3) ss = sec;
+        else hh = -1;
+    } else {
+        r.error(n->source(), key, std::string("must be a time \"HH:MM\", not ") + Reader::type_name(*n));
+        return false;
+    }
+    if (hh < 0 || hh > 23 || mm < 0 || mm > 59 || ss < 0.0 || ss >= 60.0) {
+        r.error(n->source(), key, "must be a time of day \"HH:MM\" (00:00 to 23:59)");
+        return false;
+    }
+    *out = hh * 60.0 + mm + ss / 60.0;
+    return true;
+}
+
+bool real_date(int y, int m, int d) {
+    static const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (y < 1901 || y > 2099 || m < 1 || m > 12 || d < 1) return false;
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    return d <= (m == 2 && leap ? 29 : days[m - 1]);
+}
+
+void read_location(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* l = r.table(root, "", "location");
+    if (!l) return;
+    const std::string p = "location.";
+    ControlSettings& s = c->control;
+    r.check_keys(*l, p, {"latitude", "longitude", "utc_offset_hours", "date", "start_time",
+                         "north_azimuth_deg", "refraction"});
+    r.number(*l, p, "latitude", &s.latitude_deg, -90.0, 90.0);
+    r.number(*l, p, "longitude", &s.longitude_deg, -180.0, 180.0);
+    r.number(*l, p, "utc_offset_hours", &s.utc_offset_hours, -14.0, 14.0);
+    r.number(*l, p, "north_azimuth_deg", &s.north_azimuth_deg, -360.0, 360.0);
+    r.boolean(*l, p, "refraction", &s.refraction);
+    read_clock(r, *l, p + "start_time", "start_time", &s.start_clock_min);
+    if (const toml::node* n = l->get("date")) {
+        int y = 0, m = 0, d = 0;
+        bool ok = false;
+        if (n->is_date()) {
+            const toml::date dt = n->as_date()->get();
+            y = dt.year; m = dt.month; d = dt.day;
+            ok = true;
+        } else if (n->is_string()) {
+            const std::string v = n->as_string()->get();
+            char tail = 0;
+            if (v == "today") {
+                // The booth's local date now, at load time.
+                const std::time_t now = std::time(nullptr) + static_cast<std::time_t>(s.utc_offset_hours * 3600.0);
+                std::tm tm{};
+                gmtime_r(&now, &tm);
+                y = tm.tm_year + 1900; m = tm.tm_mon + 1; d = tm.tm_mday;
+                ok = true;
+                c->date_is_today = true;
+            } else {
+                ok = std::sscanf(v.c_str(), "%d-%d-%d%c", &y, &m, &d, &tail) == 3;
+            }
+        } else {
+            r.error(n->source(), p + "date", std::string("must be a date (2026-06-21 or \"today\"), not ") + Reader::type_name(*n));
+            return;
+        }
+        if (!ok || !real_date(y, m, d)) {
+            r.error(n->source(), p + "date", "must be a real date YYYY-MM-DD in 1901..2099, or \"today\"");
+        } else {
+            s.year = y; s.month = m; s.day = d;
+        }
+    }
+}
+
+void read_knob(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* k = r.table(root, "", "knob");
+    if (!k) return;
+    const std::string p = "knob.";
+    ControlSettings& s = c->control;
+    r.check_keys(*k, p, {"mode", "degrees_per_detent", "minutes_per_detent", "long_press_cycles",
+                         "ease_time_s", "azimuth_wrap", "azimuth_min_deg", "azimuth_max_deg",
+                         "elevation_min_deg", "elevation_max_deg"});
+    std::string mode;
+    if (r.choice(*k, p, "mode", {"azimuth", "elevation", "time_of_day"}, &mode))
+        parse_knob_axis(mode.c_str(), &s.start_axis);
+    if (r.number(*k, p, "degrees_per_detent", &s.degrees_per_detent, -90.0, 90.0) && s.degrees_per_detent == 0.0)
+        r.error(k->get("degrees_per_detent")->source(), p + "degrees_per_detent", "must not be 0 (negative reverses)");
+    if (r.number(*k, p, "minutes_per_detent", &s.minutes_per_detent, -720.0, 720.0) && s.minutes_per_detent == 0.0)
+        r.error(k->get("minutes_per_detent")->source(), p + "minutes_per_detent", "must not be 0 (negative reverses)");
+    r.boolean(*k, p, "long_press_cycles", &s.long_press_cycles);
+    if (r.number(*k, p, "ease_time_s", &s.ease_time_s, 0.0, 5.0) && s.ease_time_s <= 0.0)
+        r.error(k->get("ease_time_s")->source(), p + "ease_time_s", "must be > 0");
+    r.boolean(*k, p, "azimuth_wrap", &s.azimuth_wrap);
+    const bool amin = r.number(*k, p, "azimuth_min_deg", &s.azimuth_min_deg, -180.0, 180.0);
+    const bool amax = r.number(*k, p, "azimuth_max_deg", &s.azimuth_max_deg, -180.0, 180.0);
+    if ((amin || amax) && s.azimuth_min_deg >= s.azimuth_max_deg)
+        r.error(k->get(amax ? "azimuth_max_deg" : "azimuth_min_deg")->source(),
+                p + (amax ? "azimuth_max_deg" : "azimuth_min_deg"),
+                "azimuth_min_deg (" + fmt_num(s.azimuth_min_deg) + ") must be below azimuth_max_deg (" + fmt_num(s.azimuth_max_deg) + ")");
+    if ((amin || amax) && s.azimuth_wrap)
+        r.warn(k->get(amax ? "azimuth_max_deg" : "azimuth_min_deg")->source(),
+               p + (amax ? "azimuth_max_deg" : "azimuth_min_deg"), "ignored while knob.azimuth_wrap = true");
+    const bool emin = r.number(*k, p, "elevation_min_deg", &s.elevation_min_deg, -90.0, 90.0);
+    const bool emax = r.number(*k, p, "elevation_max_deg", &s.elevation_max_deg, -90.0, 90.0);
+    if ((emin || emax) && s.elevation_min_deg >= s.elevation_max_deg)
+        r.error(k->get(emax ? "elevation_max_deg" : "elevation_min_deg")->source(),
+                p + (emax ? "elevation_max_deg" : "elevation_min_deg"),
+                "elevation_min_deg (" + fmt_num(s.elevation_min_deg) + ") must be below elevation_max_deg (" + fmt_num(s.elevation_max_deg) + ")");
+}
+
+void read_demo(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* d = r.table(root, "", "demo");
+    if (!d) return;
+    const std::string p = "demo.";
+    ControlSettings& s = c->control;
+    r.check_keys(*d, p, {"idle_timeout_s", "day_length_s", "night_speedup", "pan_deg_per_s", "blend_s", "start"});
+    r.number(*d, p, "idle_timeout_s", &s.idle_timeout_s, 0.0, 1e6);
+    if (r.number(*d, p, "day_length_s", &s.demo_day_length_s, 0.0, 1e6) && s.demo_day_length_s <= 0.0)
+        r.error(d->get("day_length_s")->source(), p + "day_length_s", "must be > 0");
+    r.number(*d, p, "night_speedup", &s.demo_night_speedup, 1.0, 100.0);
+    r.number(*d, p, "pan_deg_per_s", &s.demo_pan_deg_per_s, -90.0, 90.0);
+    r.number(*d, p, "blend_s", &s.demo_blend_s, 0.0, 60.0);
+    r.boolean(*d, p, "start", &s.start_in_demo);
+}
+
+void read_log(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* l = r.table(root, "", "log");
+    if (!l) return;
+    const std::string p = "log.";
+    r.check_keys(*l, p, {"level", "trace"});
+    r.choice(*l, p, "level", {"debug", "info", "warn", "error"}, &c->log.level);
+    if (r.string(*l, p, "trace", &c->log.trace)) c->log.trace = resolve(r.file(), c->log.trace);
+}
+
+} // namespace
+
+bool parse_config(const std::string& text, const std::string& path, Config* out,
+                  std::vector<std::string>* errors, std::vector<std::string>* warnings) {
+    Reader r(path, errors, warnings);
+    Config c;
+    c.path = path;
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+        r.parse_error(e.source(), std::string(e.description()));
+        return false;
+    }
+    r.check_keys(root, "", {"scene", "display", "input", "knob", "demo", "location", "log"});
+    if (r.string(root, "", "scene", &c.scene) && !c.scene.empty()) {
+        c.scene = resolve(path, c.scene);
+        if (!path_exists(c.scene)) r.error(root.get("scene")->source(), "scene", "no such file: " + c.scene);
+    }
+    read_display(r, root, &c);
+    read_input(r, root, &c);
+    read_location(r, root, &c); // before [knob]: nothing there depends on it, but keep file order-free
+    read_knob(r, root, &c);
+    read_demo(r, root, &c);
+    read_log(r, root, &c);
+    if (r.error_count() > 0) return false;
+    // What each key allowed on its own must also hold together (the controller's own check).
+    std::string why;
+    if (!validate_control_settings(c.control, &why)) {
+        r.error(root.source(), "knob", why);
+        return false;
+    }
+    if (out) *out = c;
+    return true;
+}
+
+bool load_config(const std::string& path, Config* out, std::vector<std::string>* errors,
+                 std::vector<std::string>* warnings) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        if (errors) errors->push_back(path + ": cannot open the config file");
+        return false;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        if (errors) errors->push_back(path + ": cannot read the config file");
+        return false;
+    }
+    return parse_config(text.str(), path, out, errors, warnings);
+}
+
+} // namespace pl

@@ -1,0 +1,59 @@
+// config.h: the kiosk's config file (/etc/panolight/panolight.toml) as plain data, and its
+// loader. Every key, its type, range and default is in docs/config.md. Command-line flags of
+// `panolight run` override what is loaded here.
+#pragma once
+#include <string>
+#include <vector>
+#include "control/controller.h"
+
+namespace pl {
+
+struct DisplayConfig {
+    std::string backend = "auto";  // auto | kms | x11 | headless
+    int width = 1280, height = 720; // headless framebuffer and X11 window; 0x0 = KMS mode's size
+    bool fullscreen = false;       // X11 window only (KMS is always full screen)
+    std::string drm_device;        // "" = first KMS device with a connected connector
+    std::string drm_connector;     // "" = the first connected one; else a name like "HDMI-A-1"
+    std::string drm_mode;          // "" = the connector's preferred mode; else "1920x1080" or "1920x1080@60"
+};
+
+struct InputConfig {
+    // The backend spec `panolight run --input` takes: auto | keyboard | mock:FILE |
+    // gpio:chip=...,a=...,b=...[,sw=...][,steps=...] | hid:... | evdev:... . Either given as
+    // `input.spec`, or built from the [input.gpio] / [input.hid] / [input.evdev] table that
+    // `input.backend` names (docs/config.md).
+    std::string spec = "auto";
+    double long_press_s = 0.8;     // button held this long sends long_press
+};
+
+struct LogConfig {
+    std::string level = "info";    // debug | info | warn | error
+    std::string trace;             // "" = no trace; else a file for one JSON line per frame
+};
+
+struct Config {
+    std::string path;              // the file it came from ("" = built-in defaults)
+    std::string scene;             // scene file; "" = the bundled room. Relative to the config file.
+    DisplayConfig display;
+    InputConfig input;
+    ControlSettings control;       // [knob], [demo], [location]
+    bool date_is_today = false;    // location.date = "today": the date was taken at load time
+    LogConfig log;
+};
+
+// Loads and checks a config file. Collects every problem (not just the first), each one line
+// "FILE:LINE: key 'input.gpio.chip': reason": TOML syntax, unknown keys, wrong types, ranges,
+// NaN/inf, and inconsistent combinations. Returns true when there were none; `out` then holds
+// the file's values over the defaults. `warnings` (optional) gets lines in the same form for
+// things that are allowed but look wrong, such as a device path that does not exist now (the run
+// loop reports it as an error when it opens the device). Never throws.
+bool load_config(const std::string& path, Config* out, std::vector<std::string>* errors,
+                 std::vector<std::string>* warnings = nullptr);
+// Same, from text in memory; `path` names the file in messages and anchors relative paths.
+bool parse_config(const std::string& text, const std::string& path, Config* out,
+                  std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
+
+// The default location of the config file.
+inline constexpr const char* kDefaultConfigPath = "/etc/panolight/panolight.toml";
+
+} // namespace pl

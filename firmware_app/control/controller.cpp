@@ -1,0 +1,406 @@
+// controller.cpp: knob events -> target sun -> eased displayed sun; idle demo with a day cycle
+// and a view pan; smooth hand-overs both ways. Every motion goes through a critically damped
+// spring (exact solution per frame, so any frame time is stable) or a smoothstep blend, so the
+// displayed sun never jumps.
+#include "control/controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include "app/log.h"
+#include "control/solar.h"
+
+namespace pl {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Critically damped step response (1 + w) e^-w falls to 5% at w = 4.7439.
+constexpr double kNinetyFivePercentOmegaT = 4.743864518390578;
+
+double smoothstep01(double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3.0 - 2.0 * x);
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+// Unit vector toward (scene azimuth, elevation), same convention as scene.h's sun_direction.
+void direction(double az_deg, double el_deg, double v[3]) {
+    const double az = az_deg * kPi / 180.0, el = el_deg * kPi / 180.0;
+    v[0] = std::cos(el) * std::sin(az);
+    v[1] = std::sin(el);
+    v[2] = -std::cos(el) * std::cos(az);
+}
+
+int days_in_month(int y, int m) {
+    static const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    return m == 2 && leap ? 29 : days[m - 1];
+}
+
+} // namespace
+
+const char* knob_axis_name(KnobAxis axis) {
+    switch (axis) {
+    case KnobAxis::azimuth: return "azimuth";
+    case KnobAxis::elevation: return "elevation";
+    case KnobAxis::time_of_day: return "time_of_day";
+    }
+    return "?";
+}
+
+const char* control_mode_name(ControlMode mode) {
+    return mode == ControlMode::demo ? "demo" : "interactive";
+}
+
+bool parse_knob_axis(const char* name, KnobAxis* out) {
+    for (KnobAxis a : {KnobAxis::azimuth, KnobAxis::elevation, KnobAxis::time_of_day}) {
+        if (std::string(name) == knob_axis_name(a)) {
+            *out = a;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool validate_control_settings(const ControlSettings& s, std::string* error) {
+    auto fail = [&](const char* what) {
+        if (error) *error = what;
+        return false;
+    };
+    if (!finite(s.degrees_per_detent) || s.degrees_per_detent == 0.0 ||
+        std::fabs(s.degrees_per_detent) > 90.0)
+        return fail("degrees_per_detent: must be non-zero and within [-90, 90]");
+    if (!finite(s.minutes_per_detent) || s.minutes_per_detent == 0.0 ||
+        std::fabs(s.minutes_per_detent) > 720.0)
+        return fail("minutes_per_detent: must be non-zero and within [-720, 720]");
+    if (!finite(s.azimuth_min_deg) || !finite(s.azimuth_max_deg) || s.azimuth_min_deg < -180.0 ||
+        s.azimuth_max_deg > 180.0 || s.azimuth_min_deg >= s.azimuth_max_deg)
+        return fail("azimuth limits: need -180 <= min < max <= 180");
+    if (!finite(s.elevation_min_deg) || !finite(s.elevation_max_deg) ||
+        s.elevation_min_deg < -90.0 || s.elevation_max_deg > 90.0 ||
+        s.elevation_min_deg >= s.elevation_max_deg)
+        return fail("elevation limits: need -90 <= min < max <= 90");
+    if (!finite(s.ease_time_s) || s.ease_time_s <= 0.0 || s.ease_time_s > 5.0)
+        return fail("ease_time_s: must be in (0, 5]");
+    if (!finite(s.idle_timeout_s) || s.idle_timeout_s < 0.0)
+        return fail("idle_timeout_s: must be >= 0 (0 = never)");
+    if (!finite(s.demo_day_length_s) || s.demo_day_length_s <= 0.0)
+        return fail("demo day_length_s: must be > 0");
+    if (!finite(s.demo_night_speedup) || s.demo_night_speedup < 1.0 || s.demo_night_speedup > 100.0)
+        return fail("demo night_speedup: must be in [1, 100]");
+    if (!finite(s.demo_pan_deg_per_s) || std::fabs(s.demo_pan_deg_per_s) > 90.0)
+        return fail("demo pan_deg_per_s: must be within [-90, 90]");
+    if (!finite(s.demo_blend_s) || s.demo_blend_s < 0.0 || s.demo_blend_s > 60.0)
+        return fail("demo blend_s: must be in [0, 60]");
+    if (!finite(s.latitude_deg) || std::fabs(s.latitude_deg) > 90.0)
+        return fail("latitude: must be within [-90, 90]");
+    if (!finite(s.longitude_deg) || std::fabs(s.longitude_deg) > 180.0)
+        return fail("longitude: must be within [-180, 180]");
+    if (!finite(s.utc_offset_hours) || std::fabs(s.utc_offset_hours) > 14.0)
+        return fail("utc_offset_hours: must be within [-14, 14]");
+    if (s.year < 1901 || s.year > 2099 || s.month < 1 || s.month > 12 || s.day < 1 ||
+        s.day > days_in_month(s.year, s.month))
+        return fail("date: must be a real date in 1901..2099");
+    if (!finite(s.start_clock_min) || s.start_clock_min < 0.0 || s.start_clock_min >= 1440.0)
+        return fail("start time: must be in [00:00, 24:00)");
+    if (!finite(s.north_azimuth_deg) || std::fabs(s.north_azimuth_deg) > 360.0)
+        return fail("north_azimuth_deg: must be within [-360, 360]");
+    return true;
+}
+
+Controller::Controller(const ControlSettings& settings, const Light& initial, int64_t now_ns)
+    : s_(settings) {
+    std::string why;
+    if (!validate_control_settings(s_, &why)) {
+        // The config loader rejects these with file and line; this guards programmatic use.
+        PL_WARN("controller: %s; using the default settings", why.c_str());
+        s_ = ControlSettings{};
+    }
+    day_start_unix_s_ = unix_from_utc(s_.year, s_.month, s_.day, 0, 0, 0.0) -
+                        s_.utc_offset_hours * 3600.0;
+    int up = 0;
+    for (int m = 0; m < 1440; m += 5) {
+        const SolarPosition p = solar_position(day_start_unix_s_ + m * 60.0, s_.latitude_deg,
+                                               s_.longitude_deg, Refraction::none);
+        up += p.geometric_elevation_deg > 0.0 ? 1 : 0;
+    }
+    daylight_min_ = up * 5.0;
+
+    axis_ = s_.start_axis;
+    manual_axis_ = axis_ == KnobAxis::time_of_day ? KnobAxis::azimuth : axis_;
+    manual_az_ = clamp_azimuth(wrap_deg_180(finite(initial.azimuth_deg) ? initial.azimuth_deg : 180.0));
+    manual_el_ = clamp_elevation(finite(initial.elevation_deg) ? initial.elevation_deg : 10.0);
+    clock_min_ = s_.start_clock_min;
+    if (axis_ == KnobAxis::time_of_day) {
+        target_from_clock(clock_min_, &target_az_, &target_el_);
+    } else {
+        target_az_ = manual_az_;
+        target_el_ = manual_el_;
+    }
+    if (s_.start_in_demo) {
+        mode_ = ControlMode::demo;
+        demo_clock_min_ = clock_min_;
+        demo_elapsed_s_ = s_.demo_blend_s; // already in the cycle: nothing to blend from
+        target_from_clock(demo_clock_min_, &target_az_, &target_el_);
+        hold_az_ = target_az_;
+        hold_el_ = target_el_;
+        yaw_.v = s_.demo_pan_deg_per_s;
+    }
+    az_.x = target_az_;
+    el_.x = target_el_;
+    last_ns_ = last_activity_ns_ = now_ns;
+
+    out_.light.type = LightType::sun;
+    out_.light.azimuth_deg = az_.x;
+    out_.light.elevation_deg = el_.x;
+    out_.target_azimuth_deg = target_az_;
+    out_.target_elevation_deg = target_el_;
+    out_.mode = mode_;
+    out_.axis = axis_;
+    out_.clock_min = mode_ == ControlMode::demo ? demo_clock_min_ : clock_min_;
+}
+
+double Controller::clamp_azimuth(double az) const {
+    if (s_.azimuth_wrap) return wrap_deg_180(az);
+    return std::clamp(az, s_.azimuth_min_deg, s_.azimuth_max_deg);
+}
+
+double Controller::clamp_elevation(double el) const {
+    return std::clamp(el, s_.elevation_min_deg, s_.elevation_max_deg);
+}
+
+void Controller::target_from_clock(double clock_min, double* az, double* el) const {
+    const SolarPosition p =
+        solar_position(day_start_unix_s_ + clock_min * 60.0, s_.latitude_deg, s_.longitude_deg,
+                       s_.refraction ? Refraction::standard : Refraction::none);
+    *az = clamp_azimuth(compass_to_scene_azimuth(p.azimuth_deg, s_.north_azimuth_deg));
+    *el = clamp_elevation(p.elevation_deg);
+}
+
+// The clock time on the booth's date whose sun is closest (by angle) to (az, el): where the
+// time axis and the demo pick up from a hand-set sun, so that switching hardly moves it.
+double Controller::nearest_clock_min(double az, double el) const {
+    double want[3];
+    direction(az, el, want);
+    auto closeness = [&](double m) {
+        double a = 0.0, e = 0.0, v[3];
+        target_from_clock(m, &a, &e);
+        direction(a, e, v);
+        return v[0] * want[0] + v[1] * want[1] + v[2] * want[2];
+    };
+    double best_m = 0.0, best = -2.0;
+    for (double m = 0.0; m < 1440.0; m += 4.0) {
+        const double c = closeness(m);
+        if (c > best) { best = c; best_m = m; }
+    }
+    const double lo = best_m - 4.0;
+    for (double m = lo; m <= best_m + 4.0; m += 0.25) {
+        const double c = closeness(m);
+        if (c > best) { best = c; best_m = m; }
+    }
+    return std::fmod(best_m + 1440.0, 1440.0);
+}
+
+void Controller::enter_demo(int64_t now_ns) {
+    (void)now_ns;
+    if (mode_ == ControlMode::demo) return;
+    mode_ = ControlMode::demo;
+    out_.mode_changed = true;
+    ++out_.demo_entries;
+    hold_az_ = az_.x; // blend from what is shown, so nothing moves at the switch
+    hold_el_ = el_.x;
+    demo_elapsed_s_ = 0.0;
+    demo_clock_min_ = axis_ == KnobAxis::time_of_day ? clock_min_ : nearest_clock_min(az_.x, el_.x);
+    pressed_ = long_seen_ = press_woke_ = false;
+    PL_DEBUG("controller: idle, demo from %02d:%02d", static_cast<int>(demo_clock_min_) / 60,
+             static_cast<int>(demo_clock_min_) % 60);
+}
+
+void Controller::take_over(int64_t now_ns) {
+    (void)now_ns;
+    mode_ = ControlMode::interactive;
+    out_.mode_changed = true;
+    ++out_.takeovers;
+    // The visitor starts from the demo's current target: the spring keeps position and speed.
+    manual_az_ = target_az_;
+    manual_el_ = target_el_;
+    if (axis_ == KnobAxis::time_of_day) {
+        clock_min_ = demo_elapsed_s_ >= s_.demo_blend_s ? demo_clock_min_
+                                                        : nearest_clock_min(target_az_, target_el_);
+    }
+}
+
+void Controller::apply_detents(int n) {
+    switch (axis_) {
+    case KnobAxis::azimuth:
+        manual_az_ = clamp_azimuth(manual_az_ + n * s_.degrees_per_detent);
+        break;
+    case KnobAxis::elevation:
+        manual_el_ = clamp_elevation(manual_el_ + n * s_.degrees_per_detent);
+        break;
+    case KnobAxis::time_of_day:
+        clock_min_ = std::fmod(clock_min_ + n * s_.minutes_per_detent, 1440.0);
+        if (clock_min_ < 0.0) clock_min_ += 1440.0;
+        break;
+    }
+}
+
+void Controller::consume(const InputEvent& e, int64_t now_ns) {
+    ++out_.events;
+    if (out_.oldest_event_t_ns == 0 || e.t_ns < out_.oldest_event_t_ns) out_.oldest_event_t_ns = e.t_ns;
+    switch (e.type) {
+    case InputEventType::connected:
+        ++out_.device_connected;
+        out_.device_present = true;
+        return; // a cable plugged in is nobody's hand: not activity
+    case InputEventType::lost:
+        ++out_.device_lost;
+        out_.device_present = false;
+        pressed_ = long_seen_ = false; // its release will never come
+        return;
+    default:
+        break;
+    }
+    last_activity_ns_ = now_ns;
+    const bool woke = mode_ == ControlMode::demo;
+    if (woke) take_over(now_ns);
+    switch (e.type) {
+    case InputEventType::rotate:
+        out_.detents += e.detents;
+        apply_detents(e.detents);
+        break;
+    case InputEventType::press:
+        ++out_.presses;
+        pressed_ = true;
+        long_seen_ = false;
+        press_woke_ = woke; // the press that wakes the demo only takes over
+        break;
+    case InputEventType::long_press:
+        ++out_.long_presses;
+        if (woke) press_woke_ = true;
+        if (!long_seen_ && !press_woke_ && s_.long_press_cycles) {
+            if (axis_ == KnobAxis::time_of_day) {
+                axis_ = manual_axis_;
+                manual_az_ = target_az_; // keep the sun where the clock put it
+                manual_el_ = target_el_;
+            } else {
+                manual_axis_ = axis_;
+                clock_min_ = nearest_clock_min(manual_az_, manual_el_);
+                axis_ = KnobAxis::time_of_day;
+            }
+        }
+        long_seen_ = true;
+        break;
+    case InputEventType::release:
+        if (pressed_ && !long_seen_ && !press_woke_ && !woke) {
+            if (axis_ == KnobAxis::azimuth) axis_ = KnobAxis::elevation;
+            else if (axis_ == KnobAxis::elevation) axis_ = KnobAxis::azimuth;
+            // time_of_day: a click does nothing; a long press leaves it.
+        }
+        pressed_ = long_seen_ = press_woke_ = false;
+        break;
+    default:
+        break;
+    }
+}
+
+void Controller::advance_demo(double dt) {
+    demo_elapsed_s_ += dt;
+    // A whole day takes demo_day_length_s; the night part runs night_speedup times faster.
+    const double k = s_.demo_night_speedup;
+    const double rate = (daylight_min_ + (1440.0 - daylight_min_) / k) / s_.demo_day_length_s;
+    const SolarPosition p = solar_position(day_start_unix_s_ + demo_clock_min_ * 60.0,
+                                           s_.latitude_deg, s_.longitude_deg, Refraction::none);
+    const double speed = p.geometric_elevation_deg > 0.0 ? rate : rate * k;
+    demo_clock_min_ = std::fmod(demo_clock_min_ + speed * dt, 1440.0);
+
+    double az = 0.0, el = 0.0;
+    target_from_clock(demo_clock_min_, &az, &el);
+    const double b = s_.demo_blend_s > 0.0 ? smoothstep01(demo_elapsed_s_ / s_.demo_blend_s) : 1.0;
+    const double daz = s_.azimuth_wrap ? wrap_deg_180(az - hold_az_) : az - hold_az_;
+    target_az_ = clamp_azimuth(hold_az_ + b * daz);
+    target_el_ = clamp_elevation(hold_el_ + b * (el - hold_el_));
+}
+
+// Exact critically damped spring toward a fixed target over dt: e(t) = (e0 + (v0 + w e0) t) e^-wt.
+void Controller::ease(double dt) {
+    const double w = kNinetyFivePercentOmegaT / s_.ease_time_s;
+    auto step = [&](Spring& sp, double err) {
+        const double a = sp.v + w * err;
+        const double ex = std::exp(-w * dt);
+        const double e1 = (err + a * dt) * ex;
+        sp.v = (sp.v - w * a * dt) * ex;
+        return e1;
+    };
+    const double az_err = s_.azimuth_wrap ? wrap_deg_180(az_.x - target_az_) : az_.x - target_az_;
+    double e_az = step(az_, az_err);
+    double e_el = step(el_, el_.x - target_el_);
+    // Settle exactly once close, so a still sun reports no change and the highlight is reused.
+    if (std::fabs(e_az) < 1e-4 && std::fabs(az_.v) < 1e-3) { e_az = 0.0; az_.v = 0.0; }
+    if (std::fabs(e_el) < 1e-4 && std::fabs(el_.v) < 1e-3) { e_el = 0.0; el_.v = 0.0; }
+    az_.x = clamp_azimuth(target_az_ + e_az);
+    el_.x = clamp_elevation(target_el_ + e_el);
+
+    // View yaw: in demo it accelerates to the pan speed over blend_s; in interactive use it glides
+    // back home (yaw 0) on a slow spring that starts from the pan's speed.
+    if (mode_ == ControlMode::demo) {
+        const double goal = s_.demo_pan_deg_per_s;
+        const double accel = s_.demo_blend_s > 0.0 ? std::fabs(goal) / s_.demo_blend_s + 1e-9
+                                                   : std::numeric_limits<double>::infinity();
+        const double dv = std::clamp(goal - yaw_.v, -accel * dt, accel * dt);
+        yaw_.v += dv;
+        yaw_.x = wrap_deg_180(yaw_.x + yaw_.v * dt);
+    } else if (yaw_.x != 0.0 || yaw_.v != 0.0) {
+        const double wy = kNinetyFivePercentOmegaT / std::max(0.5, 2.0 * s_.demo_blend_s);
+        const double err = wrap_deg_180(yaw_.x);
+        const double a = yaw_.v + wy * err;
+        const double ex = std::exp(-wy * dt);
+        double e1 = (err + a * dt) * ex;
+        yaw_.v = (yaw_.v - wy * a * dt) * ex;
+        if (std::fabs(e1) < 1e-4 && std::fabs(yaw_.v) < 1e-3) { e1 = 0.0; yaw_.v = 0.0; }
+        yaw_.x = wrap_deg_180(e1);
+    }
+}
+
+const ControlOutput& Controller::update(std::span<const InputEvent> events, int64_t now_ns) {
+    const double dt = now_ns > last_ns_ ? static_cast<double>(now_ns - last_ns_) * 1e-9 : 0.0;
+    if (now_ns > last_ns_) last_ns_ = now_ns;
+    out_.events = 0;
+    out_.oldest_event_t_ns = 0;
+    out_.mode_changed = false;
+
+    for (const InputEvent& e : events) consume(e, last_ns_);
+
+    const int64_t timeout_ns = static_cast<int64_t>(s_.idle_timeout_s * 1e9);
+    if (mode_ == ControlMode::interactive && s_.idle_timeout_s > 0.0 &&
+        last_ns_ - last_activity_ns_ >= timeout_ns)
+        enter_demo(last_ns_);
+
+    if (mode_ == ControlMode::demo) {
+        advance_demo(dt);
+    } else if (axis_ == KnobAxis::time_of_day) {
+        target_from_clock(clock_min_, &target_az_, &target_el_);
+    } else {
+        target_az_ = manual_az_;
+        target_el_ = manual_el_;
+    }
+    ease(dt);
+
+    const bool changed = first_frame_ || az_.x != out_.light.azimuth_deg ||
+                         el_.x != out_.light.elevation_deg;
+    first_frame_ = false;
+    out_.light.type = LightType::sun;
+    out_.light.azimuth_deg = az_.x;
+    out_.light.elevation_deg = el_.x;
+    out_.light_changed = changed;
+    out_.target_azimuth_deg = target_az_;
+    out_.target_elevation_deg = target_el_;
+    out_.view_yaw_deg = yaw_.x;
+    out_.mode = mode_;
+    out_.axis = axis_;
+    out_.clock_min = mode_ == ControlMode::demo ? demo_clock_min_ : clock_min_;
+    return out_;
+}
+
+} // namespace pl
