@@ -2,7 +2,9 @@
 // exact) for a light, plus the Method names used on command lines.
 #include "geometry/highlight.h"
 #include "geometry/clip.h"
+#include "geometry/paper.h"
 #include "geometry/room_box.h"
+#include "geometry/tessellate.h"
 
 namespace pl {
 
@@ -33,9 +35,7 @@ int Highlight::quad_count() const {
 
 Highlight compute_highlight(const Scene& scene, const Light& light, Method method, int width, int height,
                             const TessOptions& tess) {
-    (void)tess;
-    (void)width;
-    (void)height;
+    if (method == Method::paper) return paper_highlight(scene, light, width, height);
     Highlight h;
     const std::vector<Beam> beams = light_beams(scene, light);
     for (const Beam& beam : beams) {
@@ -46,10 +46,10 @@ Highlight compute_highlight(const Scene& scene, const Light& light, Method metho
             piece.face = f;
             piece.window = beam.window;
             piece.polygon = std::move(poly);
+            if (method == Method::quads) tessellate_piece(scene, light, width, height, tess, &piece);
             h.pieces.push_back(std::move(piece));
         }
     }
-    (void)method;
     return h;
 }
 
