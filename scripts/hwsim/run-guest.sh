@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# run-guest.sh: boots the hwsim guest (Debian's kernel under QEMU/TCG, image from setup.sh) and
+# runs one command inside it, chrooted into this machine's root filesystem, so the guest runs
+# the freshly built binaries with the host's libraries. Exits with the command's exit status.
+#
+# Usage: scripts/hwsim/run-guest.sh [--timeout SEC] [--work DIR] [--verbose] COMMAND [ARGS...]
+#   COMMAND runs in the current directory with the current PATH. Environment variables named
+#   HWSIM_* and PANOLIGHT_* are passed through; HWSIM_WORK names the work folder, the only
+#   writable host folder inside the guest (default: a fresh temporary folder, kept on failure).
+#   The guest's console goes to $HWSIM_WORK/console.log and, with --verbose or on failure, to
+#   stderr. Exit status 124: the guest did not finish within --timeout (default 120 s).
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+cache_root=${PANOLIGHT_HWSIM_CACHE:-${XDG_CACHE_HOME:-/var/cache}/panolight-hwsim}
+timeout_s=120
+work=
+verbose=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --timeout) timeout_s=$2; shift ;;
+    --work) work=$2; shift ;;
+    --verbose|-v) verbose=1 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --) shift; break ;;
+    -*) echo "run-guest.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+    *) break ;;
+  esac
+  shift
+done
+[ $# -gt 0 ] || { echo "run-guest.sh: no command given (try --help)" >&2; exit 2; }
+
+image="$cache_root/current"
+if ! [ -s "$image/vmlinux" ] || ! [ -s "$image/initramfs.cpio" ] || ! [ -f "$image/ready" ]; then
+  echo "run-guest.sh: error: no guest image in $image (run scripts/hwsim/setup.sh first)" >&2
+  exit 1
+fi
+command -v qemu-system-x86_64 >/dev/null ||
+  { echo "run-guest.sh: error: qemu-system-x86_64 missing (run scripts/hwsim/setup.sh)" >&2; exit 1; }
+
+keep_work=1
+if [ -z "$work" ]; then
+  work=$(mktemp -d "${TMPDIR:-/tmp}/hwsim.XXXXXX")
+  keep_work=0
+fi
+mkdir -p "$work"
+work=$(cd "$work" && pwd -P)
+case "$work" in *[[:space:]\'\"]*)
+  echo "run-guest.sh: error: work folder '$work' must not contain spaces or quotes" >&2; exit 2 ;;
+esac
+rm -f "$work/exit-status" "$work/console.log"
+
+# The job: the same directory, PATH and HWSIM_*/PANOLIGHT_* variables as here.
+{
+  echo '#!/bin/bash'
+  echo "# written by run-guest.sh: the command to run inside the hwsim guest"
+  printf 'export PATH=%q\n' "$PATH"
+  printf 'export HOME=/tmp TMPDIR=/tmp HWSIM_GUEST=1 HWSIM_WORK=%q\n' "$work"
+  while IFS='=' read -r name _; do
+    case "$name" in HWSIM_WORK|HWSIM_GUEST) ;; HWSIM_*|PANOLIGHT_*) printf 'export %s=%q\n' "$name" "${!name}" ;; esac
+  done < <(env)
+  printf 'cd %q || exit 126\n' "$(pwd -P)"
+  printf 'exec'; printf ' %q' "$@"; printf '\n'
+} > "$work/job.sh"
+
+qemu=(qemu-system-x86_64
+  -machine pc,accel=tcg -cpu max -smp 1 -m 512M
+  -nodefaults -no-user-config -display none -serial stdio -no-reboot
+  -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
+  -append "console=ttyS0 quiet loglevel=3 panic=-1 hwsim_work=$work"
+  -fsdev local,id=hostroot,path=/,security_model=none,readonly=on,multidevs=remap
+  -device virtio-9p-pci,fsdev=hostroot,mount_tag=hostroot
+  -fsdev local,id=work,path="$work",security_model=none,multidevs=remap
+  -device virtio-9p-pci,fsdev=work,mount_tag=work)
+
+t0=$(date +%s.%N)
+set +e
+if [ "$verbose" = 1 ]; then
+  timeout -k 5 "$timeout_s" "${qemu[@]}" < /dev/null 2>&1 | tee "$work/console.log" >&2
+  qemu_status=${PIPESTATUS[0]}
+else
+  timeout -k 5 "$timeout_s" "${qemu[@]}" < /dev/null > "$work/console.log" 2>&1
+  qemu_status=$?
+fi
+set -e
+t1=$(date +%s.%N)
+wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
+
+if [ -f "$work/exit-status" ]; then
+  status=$(cat "$work/exit-status")
+elif [ "$qemu_status" = 124 ] || [ "$qemu_status" = 137 ]; then
+  echo "run-guest.sh: error: the guest did not finish within ${timeout_s} s" >&2
+  status=124
+else
+  status=$(sed -n 's/^HWSIM-EXIT=\([0-9]*\).*/\1/p' "$work/console.log" | tail -1)
+  [ -n "$status" ] || status=125
+  echo "run-guest.sh: error: the guest stopped without an exit status (qemu status $qemu_status)" >&2
+fi
+echo "run-guest.sh: guest finished in $wall s with status $status (console: $work/console.log)" >&2
+if [ "$status" != 0 ] && [ "$verbose" = 0 ]; then
+  echo "---- guest console (last 60 lines) ----" >&2
+  tail -n 60 "$work/console.log" >&2
+  keep_work=1
+fi
+[ "$keep_work" = 1 ] || rm -rf "$work"
+exit "$status"
