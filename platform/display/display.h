@@ -46,6 +46,13 @@ public:
     virtual std::vector<KeyEvent> take_key_events() { return {}; }
 };
 
+// Opens options.backend ("auto": kms when compiled in and a DRM device opens, then x11 when
+// DISPLAY is set and it opens, then headless). The display's GLES context is current on return.
+// On failure returns null and sets `error` to one line naming the backend.
 std::unique_ptr<Display> open_display(const DisplayOptions& options, std::string* error);
+
+// Reads back what was drawn into display.framebuffer() (call before present(): a window's back
+// buffer is undefined after the swap) as RGBA8, width * height * 4 bytes, row 0 at the top.
+bool read_framebuffer_rgba(const Display& display, std::vector<unsigned char>* rgba, std::string* error);
 
 } // namespace pl

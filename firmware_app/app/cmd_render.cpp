@@ -1,0 +1,158 @@
+// cmd_render.cpp: `panolight render` draws one view of a panorama (or a scene, with its light
+// patch) through the real GLES path, headless or in an X11 window, and writes it as a PNG.
+//   panolight render (--scene FILE | --image FILE --projection cylindrical|equirectangular
+//                     [--top T --bottom B]) --view YAW,PITCH,FOV --size WxH --out FILE.png
+//                    [--sun AZ,EL | --point X,Y,Z] [--method ...] [--display headless|x11]
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include "app/command.h"
+#include "app/log.h"
+#include "display/display.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace pl {
+namespace {
+
+struct RenderArgs {
+    std::string scene, image, projection, view, size, out, sun, point, method = "quads", display = "headless";
+    std::string composite = "multiply", window_alpha = "none";
+    double top = 1.5, bottom = -1.5, gain = -1.0;
+    int max_texture_size = 0;
+    long long max_pixels = 16384LL * 8192;
+    bool no_light = false, sun_disc = false;
+    std::string lightmap_size;
+};
+
+int usage(const std::string& msg) {
+    std::fprintf(stderr, "render: %s\n", msg.c_str());
+    return exit_usage;
+}
+
+int run_render(const RenderArgs& a) {
+    if (a.scene.empty() == a.image.empty()) return usage("give exactly one of --scene FILE or --image FILE");
+    double view[3];
+    if (!parse_doubles(a.view, 3, view)) return usage("--view '" + a.view + "': expected YAW,PITCH,FOV in degrees");
+    int w = 0, h = 0;
+    if (!parse_size(a.size, &w, &h)) return usage("--size '" + a.size + "': expected WxH");
+    if (!a.sun.empty() && !a.point.empty()) return usage("give at most one of --sun and --point");
+
+    RendererOptions ro;
+    ro.max_texture_size = a.max_texture_size;
+    ro.image.max_pixels = a.max_pixels;
+    if (!parse_method(a.method, &ro.lightmap.method)) return usage("--method '" + a.method + "': paper, quads or exact");
+    if (!parse_window_alpha(a.window_alpha, &ro.lightmap.window_alpha))
+        return usage("--window-alpha '" + a.window_alpha + "': none, mullions or soft");
+    ro.lightmap.sun_disc = a.sun_disc;
+    if (a.composite == "alpha") ro.composite.mode = Composite::alpha;
+    else if (a.composite != "multiply") return usage("--composite '" + a.composite + "': multiply or alpha");
+    if (a.gain >= 0) ro.composite.gain = a.gain;
+    if (!a.lightmap_size.empty() && !parse_size(a.lightmap_size, &ro.lightmap_width, &ro.lightmap_height))
+        return usage("--lightmap-size '" + a.lightmap_size + "': expected WxH");
+
+    Scene scene;
+    std::string error;
+    if (!a.scene.empty()) {
+        if (!load_scene(a.scene, &scene, &error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return exit_failure;
+        }
+    } else {
+        if (a.projection == "cylindrical") scene.panorama.frame.projection = Projection::cylindrical;
+        else if (a.projection == "equirectangular") scene.panorama.frame.projection = Projection::equirectangular;
+        else return usage("--projection '" + a.projection + "': cylindrical or equirectangular");
+        scene.panorama.frame.top = a.top;
+        scene.panorama.frame.bottom = a.bottom;
+        if (!(a.top > a.bottom)) return usage("--top must be above --bottom");
+        scene.panorama.image = a.image;
+    }
+    std::optional<Light> light;
+    if (!a.sun.empty() || !a.point.empty()) {
+        if (a.scene.empty()) return usage("--sun / --point need --scene (the room and its windows)");
+        Light l;
+        double v[3];
+        if (!a.sun.empty()) {
+            if (!parse_doubles(a.sun, 2, v)) return usage("--sun '" + a.sun + "': expected AZ,EL in degrees");
+            l.type = LightType::sun;
+            l.azimuth_deg = v[0];
+            l.elevation_deg = v[1];
+        } else {
+            if (!parse_doubles(a.point, 3, v)) return usage("--point '" + a.point + "': expected X,Y,Z in metres");
+            l.type = LightType::point;
+            l.position = {v[0], v[1], v[2]};
+        }
+        light = l;
+    } else if (!a.scene.empty() && !a.no_light) {
+        light = scene.light;
+    }
+
+    DisplayOptions dopt;
+    dopt.backend = a.display;
+    dopt.width = w;
+    dopt.height = h;
+    dopt.vsync = false;
+    std::unique_ptr<Display> display = open_display(dopt, &error);
+    if (!display) {
+        std::fprintf(stderr, "render: %s\n", error.c_str());
+        return exit_failure;
+    }
+    if (display->width() != w || display->height() != h) {
+        std::fprintf(stderr, "render: %s display is %dx%d, not the %dx%d asked for\n", display->name(),
+                     display->width(), display->height(), w, h);
+        return exit_failure;
+    }
+    PanoramaRenderer renderer;
+    bool ok = renderer.init(ro, &error);
+    if (ok) ok = a.scene.empty() ? renderer.load_panorama_file(a.image, scene.panorama.frame, &error)
+                                 : renderer.load_scene(scene, &error);
+    if (ok) ok = renderer.set_light(light, &error);
+    const Camera asked{view[0], view[1], view[2]};
+    const Camera cam = renderer.clamp(asked, w, h);
+    if (ok && (cam.pitch_deg != asked.pitch_deg || cam.vfov_deg != asked.vfov_deg))
+        PL_INFO("render: view clamped to pitch %.3f fov %.3f (the panorama's vertical extent)", cam.pitch_deg,
+                cam.vfov_deg);
+    if (ok) ok = renderer.draw(display->framebuffer(), w, h, cam, &error);
+    std::vector<unsigned char> rgba;
+    if (ok) ok = read_framebuffer_rgba(*display, &rgba, &error);
+    if (ok) ok = display->present(&error);
+    if (ok) ok = save_png(a.out, w, h, 4, rgba.data(), &error);
+    if (!ok) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return exit_failure;
+    }
+    PL_INFO("render: wrote %s (%dx%d, %s, %d tile(s) drawn)", a.out.c_str(), w, h, display->name(),
+            renderer.tiles_drawn());
+    return exit_ok;
+}
+
+CommandRun setup_render(CLI::App& sub) {
+    auto a = std::make_shared<RenderArgs>();
+    sub.add_option("--scene", a->scene, "Scene file (TOML): panorama, room, windows, light");
+    sub.add_option("--image", a->image, "Panorama image (JPEG, PNG, 16-bit, EXR/HDR)");
+    sub.add_option("--projection", a->projection, "With --image: cylindrical or equirectangular");
+    sub.add_option("--top", a->top, "With --image, cylindrical: y/sqrt(x^2+z^2) at the top edge (1.5)");
+    sub.add_option("--bottom", a->bottom, "With --image, cylindrical: ... at the bottom edge (-1.5)");
+    sub.add_option("--view", a->view, "YAW,PITCH,FOV in degrees (azimuth of the centre, up, vertical fov)")->required();
+    sub.add_option("--size", a->size, "Output WxH")->required();
+    sub.add_option("--out", a->out, "Output PNG")->required();
+    sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
+    sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
+    sub.add_flag("--no-light", a->no_light, "With --scene: the photo only, no light patch");
+    sub.add_option("--method", a->method, "Light map method: paper, quads (default), exact");
+    sub.add_option("--display", a->display, "headless (default), x11, kms or auto");
+    sub.add_option("--composite", a->composite, "multiply (default: photo * (1 + gain * light)) or alpha");
+    sub.add_option("--light-gain", a->gain, "Light gain (default 1.5)");
+    sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
+    sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
+    sub.add_option("--lightmap-size", a->lightmap_size, "Light map WxH (default: panorama width up to 4096)");
+    sub.add_option("--max-texture-size", a->max_texture_size, "Tile the panorama at this size (debug)");
+    sub.add_option("--max-pixels", a->max_pixels, "Refuse images with more pixels (default 16384*8192)");
+    return [a]() { return run_render(*a); };
+}
+
+} // namespace
+PL_COMMAND("render", "Render one view of a panorama to a PNG (headless or X11)", setup_render);
+} // namespace pl

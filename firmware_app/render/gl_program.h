@@ -1,0 +1,49 @@
+// gl_program.h: what the current GLES context can do (GlCaps) and shader programs built from
+// the embedded shaders/*.glsl (or from $PANOLIGHT_SHADER_DIR when set, for shader work without a
+// rebuild). One source is written for GLSL ES 1.00 and 3.00; a preamble maps the differences.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace pl {
+
+struct GlCaps {
+    int gles_major = 2;
+    int gles_minor = 0;
+    int max_texture_size = 2048;
+    int max_fragment_uniform_vectors = 16;
+    bool npot_full = false;          // NPOT textures may repeat and mipmap (GLES 3 or OES_texture_npot)
+    bool explicit_gradients = false; // textureGrad (GLES 3) or texture2DGradEXT (EXT_shader_texture_lod)
+    std::string version;
+    std::string renderer;
+};
+
+// Reads the caps of the current context. $PANOLIGHT_GL_DISABLE (comma list of "gles3", "grad",
+// "npot") switches features off to test the fallbacks on a capable GPU.
+GlCaps query_gl_caps();
+
+// Source of one shader file ("view.frag.glsl"); false and `error` if there is none.
+bool shader_source(const std::string& name, std::string* out, std::string* error);
+
+class GlProgram {
+public:
+    GlProgram() = default;
+    GlProgram(const GlProgram&) = delete;
+    GlProgram& operator=(const GlProgram&) = delete;
+    ~GlProgram();
+    // Vertex shader = `vertex_files` joined, fragment = `fragment_files` joined, each after the
+    // version preamble and `defines` ("#define PL_LIGHT 1\n" ...). Attribute 0 is a_ndc / a_pos.
+    bool build(const GlCaps& caps, const std::vector<std::string>& vertex_files,
+               const std::vector<std::string>& fragment_files, const std::string& defines,
+               const std::vector<std::string>& attributes, std::string* error);
+    unsigned id() const { return program_; }
+    int uniform(const char* name) const;
+
+private:
+    unsigned program_ = 0;
+};
+
+// A GL error since the last call, as "what: GL error 0x0502", or empty.
+std::string gl_error_message(const char* what);
+
+} // namespace pl

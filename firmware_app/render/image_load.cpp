@@ -1,0 +1,128 @@
+// image_load.cpp: OpenImageIO behind image_load.h. The pixel cap is checked from the header
+// so a file that declares 100000 x 100000 never allocates; every OIIO error becomes one line.
+#include "render/image_load.h"
+#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cmath>
+#include <sys/stat.h>
+
+namespace pl {
+namespace {
+
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? std::string("unknown error") : s;
+}
+
+unsigned char encode_srgb(double linear) {
+    linear = std::clamp(linear, 0.0, 1.0);
+    const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    return static_cast<unsigned char>(std::lround(s * 255.0));
+}
+
+} // namespace
+
+void tone_map_pixel(const float* rgb, double exposure, unsigned char* out) {
+    double c[3];
+    for (int k = 0; k < 3; ++k) c[k] = std::isfinite(rgb[k]) ? std::max(0.0, double(rgb[k]) * exposure) : 0.0;
+    const double lum = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    const double scale = lum > 0.0 ? (lum / (1.0 + lum)) / lum : 0.0;
+    for (int k = 0; k < 3; ++k) out[k] = encode_srgb(c[k] * scale);
+}
+
+bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) {
+        *error = path + ": no such file";
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        *error = path + ": not a regular file";
+        return false;
+    }
+    if (st.st_size == 0) {
+        *error = path + ": empty file (0 bytes)";
+        return false;
+    }
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        *error = path + ": cannot read image: " + one_line(OIIO::geterror());
+        return false;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    const int64_t pixels = int64_t(spec.width) * int64_t(spec.height);
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1) {
+        *error = path + ": unsupported image shape " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                 "x" + std::to_string(spec.nchannels);
+        return false;
+    }
+    if (spec.width > options.max_side || spec.height > options.max_side || pixels > options.max_pixels) {
+        *error = path + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                 ", over the limit of " + std::to_string(options.max_pixels) + " pixels and " +
+                 std::to_string(options.max_side) + " per side";
+        return false;
+    }
+    const int channels = spec.nchannels;
+    const bool is_float = spec.format.is_floating_point();
+    const bool is_16 = spec.format.basetype == OIIO::TypeDesc::UINT16 || spec.format.basetype == OIIO::TypeDesc::INT16 ||
+                       spec.format.basetype == OIIO::TypeDesc::UINT32 || spec.format.basetype == OIIO::TypeDesc::INT32;
+    const OIIO::TypeDesc read_as = is_float ? OIIO::TypeDesc::FLOAT : is_16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+    const size_t count = size_t(pixels) * size_t(channels);
+    std::vector<unsigned char> raw(count * read_as.size());
+    bool ok = false;
+    try {
+        ok = in->read_image(0, 0, 0, channels, read_as, raw.data());
+    } catch (const std::exception& e) {
+        *error = path + ": cannot read pixels: " + one_line(e.what());
+        return false;
+    }
+    // A truncated file can read "successfully" with the missing rows filled in; OIIO still
+    // records the error, so has_error() is checked as well as the return value.
+    if (!ok || in->has_error()) {
+        *error = path + ": corrupt or truncated image: " + one_line(in->geterror());
+        return false;
+    }
+    in->close();
+
+    out->width = spec.width;
+    out->height = spec.height;
+    out->rgba.assign(size_t(pixels) * 4, 255);
+    const int colour = channels >= 3 ? 3 : 1;
+    for (size_t i = 0; i < size_t(pixels); ++i) {
+        unsigned char* o = &out->rgba[i * 4];
+        if (is_float) {
+            const float* p = reinterpret_cast<const float*>(raw.data()) + i * size_t(channels);
+            const float rgb[3] = {p[0], p[colour == 3 ? 1 : 0], p[colour == 3 ? 2 : 0]};
+            tone_map_pixel(rgb, options.exposure, o);
+        } else if (is_16) {
+            const uint16_t* p = reinterpret_cast<const uint16_t*>(raw.data()) + i * size_t(channels);
+            for (int k = 0; k < 3; ++k) {
+                const unsigned v = p[colour == 3 ? k : 0];
+                o[k] = static_cast<unsigned char>((v * 255u + 32767u) / 65535u);
+            }
+        } else {
+            const unsigned char* p = raw.data() + i * size_t(channels);
+            for (int k = 0; k < 3; ++k) o[k] = p[colour == 3 ? k : 0];
+        }
+    }
+    return true;
+}
+
+bool save_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
+              std::string* error) {
+    auto o = OIIO::ImageOutput::create(path);
+    if (!o) {
+        *error = path + ": cannot write: " + one_line(OIIO::geterror());
+        return false;
+    }
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    if (!o->open(path, spec) || !o->write_image(OIIO::TypeDesc::UINT8, pixels) || !o->close()) {
+        *error = path + ": cannot write: " + one_line(o->geterror());
+        return false;
+    }
+    return true;
+}
+
+} // namespace pl

@@ -1,0 +1,33 @@
+// image_load.h: panorama files in and PNG files out, through OpenImageIO (whose headers stay in
+// image_load.cpp). JPEG, PNG and other 8-bit files load as they are; 16-bit files are rounded to
+// 8 bits; float files (EXR, HDR) are tone-mapped: exposure, Reinhard on luminance, sRGB encode.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pl {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgba; // width * height * 4, row 0 at the top, alpha 255
+};
+
+struct ImageLoadOptions {
+    int64_t max_pixels = 16384LL * 8192; // checked from the header, before any pixel is read
+    int max_side = 32768;
+    double exposure = 1.0;              // float images: multiplied in before tone mapping
+};
+
+// One-line errors that start with the file name. Never throws.
+bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error);
+
+// Writes 1 (gray), 3 or 4 channel 8-bit pixels, row 0 at the top.
+bool save_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
+              std::string* error);
+
+// Reinhard on luminance then sRGB encoding, for one linear RGB pixel (exposed for the tests).
+void tone_map_pixel(const float* linear_rgb, double exposure, unsigned char* out_rgb);
+
+} // namespace pl

@@ -1,0 +1,297 @@
+// lightmap_pass.cpp: the light map pass (see lightmap_pass.h and docs/rendering.md).
+#include "render/lightmap_pass.h"
+#include <GLES2/gl2.h>
+#include <algorithm>
+#include <cmath>
+#include "app/log.h"
+
+namespace pl {
+namespace {
+
+constexpr int kLightBorder = 1; // bilinear across the seam needs one wrapped column per side
+constexpr double kSunHalfAngleDeg = 0.265;
+
+bool same_light(const Light& a, const Light& b) {
+    return a.type == b.type && a.azimuth_deg == b.azimuth_deg && a.elevation_deg == b.elevation_deg &&
+           a.position == b.position;
+}
+bool same_geometry(const Scene& a, const Scene& b) {
+    if (a.room.min != b.room.min || a.room.max != b.room.max || a.windows.size() != b.windows.size()) return false;
+    if (a.panorama.frame.projection != b.panorama.frame.projection || a.panorama.frame.top != b.panorama.frame.top ||
+        a.panorama.frame.bottom != b.panorama.frame.bottom)
+        return false;
+    for (size_t i = 0; i < a.windows.size(); ++i)
+        if (a.windows[i].corners != b.windows[i].corners || a.windows[i].face != b.windows[i].face) return false;
+    return true;
+}
+bool same_options(const LightmapOptions& a, const LightmapOptions& b) {
+    return a.method == b.method && a.mask == b.mask && a.sun_disc == b.sun_disc && a.window_alpha == b.window_alpha &&
+           a.tess.level == b.tess.level && a.tess.max_error_px == b.tess.max_error_px;
+}
+void set_frame_uniform(int loc, const PanoramaFrame& f) {
+    glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom), 0.f);
+}
+} // namespace
+
+bool parse_window_alpha(const std::string& s, WindowAlpha* out) {
+    if (s == "none") *out = WindowAlpha::none;
+    else if (s == "mullions") *out = WindowAlpha::mullions;
+    else if (s == "soft") *out = WindowAlpha::soft_edge;
+    else return false;
+    return true;
+}
+
+LightmapPass::~LightmapPass() {
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (layer_.texture) glDeleteTextures(1, &layer_.texture);
+    if (vbo_) glDeleteBuffers(1, &vbo_);
+    if (quad_vbo_) glDeleteBuffers(1, &quad_vbo_);
+    if (diffuse_) glDeleteTextures(1, &diffuse_);
+    if (alpha_) glDeleteTextures(1, &alpha_);
+}
+
+bool LightmapPass::init(const GlCaps& caps, std::string* error) {
+    caps_ = caps;
+    // One window per pass keeps the uniforms inside GLES 2's guaranteed 16 vectors.
+    max_planes_ = std::clamp(caps.max_fragment_uniform_vectors - 10, 5, 16);
+    const std::string planes = "#define PL_MAX_PLANES " + std::to_string(max_planes_) + "\n";
+    const std::vector<std::string> qa = {"a_px", "a_window_uv", "a_irradiance"};
+    if (!quads_.build(caps, {"lightmap_quads.vert.glsl"}, {"lightmap_quads.frag.glsl"}, "", qa, error)) return false;
+    if (!quads_mask_.build(caps, {"lightmap_quads.vert.glsl"}, {"lightmap_quads.frag.glsl"}, "#define PL_MASK 1\n", qa,
+                           error))
+        return false;
+    const std::vector<std::string> vs = {"fullscreen.vert.glsl"}, fs = {"projection.glsl", "lightmap_exact.frag.glsl"};
+    if (!exact_.build(caps, vs, fs, planes, {"a_ndc"}, error)) return false;
+    if (!exact_mask_.build(caps, vs, fs, planes + "#define PL_MASK 1\n", {"a_ndc"}, error)) return false;
+    vbo_ = make_fullscreen_triangle();
+    glGenBuffers(1, &quad_vbo_);
+    make_window_textures(WindowAlpha::none);
+    return true;
+}
+
+void LightmapPass::make_window_textures(WindowAlpha kind) {
+    // Diffuse light texture: plain sunlight (white; a stained-glass image would go here).
+    if (!diffuse_) {
+        const unsigned char white[4] = {255, 255, 255, 255};
+        glGenTextures(1, &diffuse_);
+        glBindTexture(GL_TEXTURE_2D, diffuse_);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    // Alpha texture over the window's [0,1]^2: mullions (a cross of bars) or a soft edge.
+    constexpr int n = 64;
+    std::vector<unsigned char> a(size_t(n) * n * 4, 255);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            double v = 1.0;
+            const double u = (x + 0.5) / n, w = (y + 0.5) / n;
+            if (kind == WindowAlpha::mullions) {
+                const bool bar = std::abs(u - 0.5) < 0.03 || std::abs(w - 0.5) < 0.03 || u < 0.03 || u > 0.97 ||
+                                 w < 0.03 || w > 0.97;
+                v = bar ? 0.0 : 1.0;
+            } else if (kind == WindowAlpha::soft_edge) {
+                const double edge = std::min(std::min(u, 1.0 - u), std::min(w, 1.0 - w));
+                v = std::clamp(edge / 0.08, 0.0, 1.0);
+            }
+            a[(size_t(y) * n + x) * 4 + 3] = static_cast<unsigned char>(std::lround(v * 255));
+        }
+    if (!alpha_) glGenTextures(1, &alpha_);
+    glBindTexture(GL_TEXTURE_2D, alpha_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, a.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    alpha_kind_ = kind;
+}
+
+bool LightmapPass::ensure_target(int width, int height, std::string* error) {
+    const int tex_w = width + 2 * kLightBorder;
+    if (width <= 0 || height <= 0 || tex_w > caps_.max_texture_size || height > caps_.max_texture_size) {
+        *error = "light map " + std::to_string(width) + "x" + std::to_string(height) +
+                 " is outside this GPU's texture limit of " + std::to_string(caps_.max_texture_size);
+        return false;
+    }
+    if (layer_.texture && layer_.width == width && layer_.height == height) return true;
+    if (!layer_.texture) glGenTextures(1, &layer_.texture);
+    glBindTexture(GL_TEXTURE_2D, layer_.texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tex_w, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    if (!fbo_) glGenFramebuffers(1, &fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_.texture, 0);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        *error = "light map framebuffer incomplete";
+        return false;
+    }
+    layer_.width = width;
+    layer_.height = height;
+    layer_.border = kLightBorder;
+    valid_ = false;
+    return true;
+}
+
+bool LightmapPass::update(const Scene& scene, const Light& light, const LightmapOptions& options, int width,
+                          int height, bool* redrawn, std::string* error) {
+    if (redrawn) *redrawn = false;
+    if (!ensure_target(width, height, error)) return false;
+    if (valid_ && same_light(light, drawn_light_) && same_options(options, drawn_options_) &&
+        same_geometry(scene, drawn_scene_))
+        return true;
+    if (options.window_alpha != alpha_kind_) make_window_textures(options.window_alpha);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width + 2 * kLightBorder, height);
+    glClearColor(0.f, 0.f, 0.f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE); // windows add up; mask values clamp at 1 (a union)
+    const bool ok = options.method == Method::exact ? draw_exact(scene, light, options, error)
+                                                    : draw_quads(scene, light, options, error);
+    glDisable(GL_BLEND);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (!ok) return false;
+    if (std::string e = gl_error_message("light map pass"); !e.empty()) {
+        *error = e;
+        return false;
+    }
+    valid_ = true;
+    mask_ = options.mask;
+    drawn_scene_ = scene;
+    drawn_light_ = light;
+    drawn_options_ = options;
+    ++redraw_count_;
+    if (redrawn) *redrawn = true;
+    return true;
+}
+
+bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const LightmapOptions& options,
+                              std::string* error) {
+    (void)error;
+    const Highlight h = compute_highlight(scene, light, options.method, layer_.width, layer_.height, options.tess);
+    std::vector<float> v; // per vertex: px.x, px.y, window u, window v, irradiance
+    for (const HighlightPiece& piece : h.pieces)
+        for (const PanoQuad& q : piece.quads)
+            for (int k : {0, 1, 2, 0, 2, 3}) {
+                const QuadVertex& c = q.v[k];
+                v.insert(v.end(), {float(c.px.x), float(c.px.y), float(c.window_uv.x), float(c.window_uv.y),
+                                   float(c.irradiance)});
+            }
+    quads_drawn_ = h.quad_count();
+    if (v.empty()) return true;
+    const GlProgram& prog = options.mask ? quads_mask_ : quads_;
+    glUseProgram(prog.id());
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    const GLsizei stride = 5 * sizeof(float);
+    for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(2 * sizeof(float)));
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(4 * sizeof(float)));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, diffuse_);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, alpha_);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(prog.uniform("u_diffuse"), 0);
+    glUniform1i(prog.uniform("u_alpha"), 1);
+    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(layer_.border), float(layer_.height));
+    // Quads near the seam are drawn again one width left and right to fill the border columns.
+    for (float shift : {-float(layer_.width), 0.f, float(layer_.width)}) {
+        glUniform1f(prog.uniform("u_shift"), shift);
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(v.size() / 5));
+    }
+    for (GLuint a = 0; a < 3; ++a) glDisableVertexAttribArray(a);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return true;
+}
+
+bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options,
+                              std::string* error) {
+    const std::vector<Beam> beams = light_beams(scene, light);
+    quads_drawn_ = 0;
+    const GlProgram& prog = options.mask ? exact_mask_ : exact_;
+    glUseProgram(prog.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    set_frame_uniform(prog.uniform("u_frame"), scene.panorama.frame);
+    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(layer_.border), float(layer_.height));
+    const glm::vec3 rmin(scene.room.min), rmax(scene.room.max);
+    glUniform3f(prog.uniform("u_room_min"), rmin.x, rmin.y, rmin.z);
+    glUniform3f(prog.uniform("u_room_max"), rmax.x, rmax.y, rmax.z);
+    const bool point = light.type == LightType::point;
+    const glm::vec3 to_sun(sun_direction(light.azimuth_deg, light.elevation_deg));
+    const glm::vec3 lp = point ? glm::vec3(light.position) : to_sun;
+    glUniform3f(prog.uniform("u_light"), lp.x, lp.y, lp.z);
+    const double soft = options.sun_disc && !point ? std::tan(kSunHalfAngleDeg * 3.14159265358979323846 / 180.0) : 0.0;
+    glUniform1f(prog.uniform("u_soft"), float(soft));
+    for (const Beam& beam : beams) {
+        if (int(beam.planes.size()) > max_planes_) {
+            *error = "exact method: window " + std::to_string(beam.window) + " has " +
+                     std::to_string(beam.planes.size() - 1) + " edges, this GPU's shader takes at most " +
+                     std::to_string(max_planes_ - 1);
+            glDisableVertexAttribArray(0);
+            return false;
+        }
+        std::vector<float> planes(size_t(max_planes_) * 4, 0.f);
+        for (size_t i = 0; i < beam.planes.size(); ++i) {
+            planes[i * 4 + 0] = float(beam.planes[i].n.x);
+            planes[i * 4 + 1] = float(beam.planes[i].n.y);
+            planes[i * 4 + 2] = float(beam.planes[i].n.z);
+            planes[i * 4 + 3] = float(beam.planes[i].d);
+        }
+        glUniform4fv(prog.uniform("u_planes"), max_planes_, planes.data());
+        glUniform1f(prog.uniform("u_plane_count"), float(beam.planes.size()));
+        glUniform1f(prog.uniform("u_window_face"), float(static_cast<int>(beam.face)));
+        // Point light: irradiance relative to the window centre's distance.
+        glm::dvec3 centre(0.0);
+        const Window& w = scene.windows[size_t(beam.window)];
+        for (const glm::dvec3& c : w.corners) centre += c;
+        centre /= double(w.corners.size());
+        const double d2 = point ? glm::dot(light.position - centre, light.position - centre) : 1.0;
+        glUniform2f(prog.uniform("u_light_info"), point ? 1.f : 0.f, float(d2));
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glDisableVertexAttribArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    return true;
+}
+
+bool LightmapPass::read_back(std::vector<unsigned char>* out, int* channels, std::string* error) const {
+    if (!valid_) {
+        *error = "light map not drawn yet";
+        return false;
+    }
+    const int tw = layer_.width + 2 * layer_.border;
+    std::vector<unsigned char> rgba(size_t(tw) * size_t(layer_.height) * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, tw, layer_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (std::string e = gl_error_message("light map readback"); !e.empty()) {
+        *error = e;
+        return false;
+    }
+    *channels = mask_ ? 1 : 3;
+    out->assign(size_t(layer_.width) * size_t(layer_.height) * size_t(*channels), 0);
+    // FBO row r is panorama row r (see lightmap_quads.vert.glsl): no flip.
+    for (int y = 0; y < layer_.height; ++y)
+        for (int x = 0; x < layer_.width; ++x) {
+            const unsigned char* p = &rgba[(size_t(y) * tw + size_t(x + layer_.border)) * 4];
+            unsigned char* o = &(*out)[(size_t(y) * layer_.width + size_t(x)) * size_t(*channels)];
+            if (mask_) o[0] = p[0] >= 128 ? 255 : 0;
+            else for (int k = 0; k < 3; ++k) o[k] = p[k];
+        }
+    return true;
+}
+
+} // namespace pl

@@ -1,0 +1,95 @@
+// renderer.cpp: PanoramaRenderer (see renderer.h).
+#include "render/renderer.h"
+#include <GLES2/gl2.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace pl {
+
+PanoramaRenderer::~PanoramaRenderer() { destroy_panorama(&pano_); }
+
+bool PanoramaRenderer::init(const RendererOptions& options, std::string* error) {
+    options_ = options;
+    caps_ = query_gl_caps();
+    return view_.init(caps_, error) && lightmap_.init(caps_, error);
+}
+
+bool PanoramaRenderer::load_panorama(const Image& image, const PanoramaFrame& frame, std::string* error) {
+    frame_ = frame;
+    return upload_panorama(image, caps_, effective_max_texture_size(caps_, options_.max_texture_size), &pano_, error);
+}
+
+bool PanoramaRenderer::load_panorama_file(const std::string& path, const PanoramaFrame& frame, std::string* error) {
+    Image image;
+    if (!load_image(path, options_.image, &image, error)) return false;
+    return load_panorama(image, frame, error);
+}
+
+bool PanoramaRenderer::load_scene(const Scene& scene, std::string* error) {
+    if (!load_panorama_file(scene.panorama.image, scene.panorama.frame, error)) return false;
+    scene_ = scene;
+    return true;
+}
+
+bool PanoramaRenderer::set_light(const std::optional<Light>& light, std::string* error) {
+    light_on_ = false;
+    if (!light) return true;
+    if (!scene_) {
+        *error = "a light needs a scene (the room and its windows)";
+        return false;
+    }
+    const int max = caps_.max_texture_size - 2;
+    int w = options_.lightmap_width > 0 ? options_.lightmap_width : std::min(pano_.width, 4096);
+    w = std::min(w, max);
+    int h = options_.lightmap_height > 0 ? options_.lightmap_height
+                                         : std::max(1, int(std::lround(double(w) * pano_.height / pano_.width)));
+    h = std::min(h, max);
+    if (!lightmap_.update(*scene_, *light, options_.lightmap, w, h, nullptr, error)) return false;
+    light_on_ = true;
+    return true;
+}
+
+Camera PanoramaRenderer::clamp(const Camera& camera, int width, int height) const {
+    return clamp_camera(frame_, camera, double(width) / double(std::max(height, 1)));
+}
+
+bool PanoramaRenderer::draw(unsigned fb, int width, int height, const Camera& camera, std::string* error) {
+    if (pano_.tiles.empty()) {
+        *error = "no panorama loaded";
+        return false;
+    }
+    const LightLayer* light = light_on_ ? &lightmap_.layer() : nullptr;
+    return view_.draw(pano_, frame_, clamp(camera, width, height), fb, width, height, light, options_.composite, error);
+}
+
+bool parse_size(const std::string& s, int* w, int* h) {
+    const size_t x = s.find('x');
+    if (x == std::string::npos) return false;
+    char* end = nullptr;
+    const long a = std::strtol(s.c_str(), &end, 10);
+    if (end != s.c_str() + x) return false;
+    const long b = std::strtol(s.c_str() + x + 1, &end, 10);
+    if (*end != '\0' || a <= 0 || b <= 0 || a > 65536 || b > 65536) return false;
+    *w = int(a);
+    *h = int(b);
+    return true;
+}
+
+bool parse_doubles(const std::string& s, int count, double* out) {
+    const char* p = s.c_str();
+    for (int i = 0; i < count; ++i) {
+        char* end = nullptr;
+        out[i] = std::strtod(p, &end);
+        if (end == p || !std::isfinite(out[i])) return false;
+        p = end;
+        if (i + 1 < count) {
+            if (*p != ',') return false;
+            ++p;
+        }
+    }
+    return *p == '\0';
+}
+
+} // namespace pl

@@ -1,0 +1,65 @@
+// renderer.h: the renderer in one object, for the run loop and the commands: a panorama
+// (loaded and tiled once), an optional scene light (light map redrawn only when it changes),
+// and a frame drawn through a camera into any framebuffer. Needs a current GLES context
+// (a pl::Display) for its whole life.
+#pragma once
+#include <optional>
+#include <string>
+#include "render/camera.h"
+#include "render/gl_program.h"
+#include "render/image_load.h"
+#include "render/lightmap_pass.h"
+#include "render/texture_tiles.h"
+#include "render/view_pass.h"
+#include "scene/scene.h"
+
+namespace pl {
+
+struct RendererOptions {
+    int max_texture_size = 0;   // > 0: tile at this size or less (debug); else GL's maximum
+    int lightmap_width = 0;     // 0: the panorama's width, at most 4096 (and the GPU's limit)
+    int lightmap_height = 0;    // 0: keeps the panorama's aspect
+    LightmapOptions lightmap;
+    CompositeOptions composite;
+    ImageLoadOptions image;
+};
+
+class PanoramaRenderer {
+public:
+    bool init(const RendererOptions& options, std::string* error);
+    bool load_panorama(const Image& image, const PanoramaFrame& frame, std::string* error);
+    bool load_panorama_file(const std::string& path, const PanoramaFrame& frame, std::string* error);
+    // Loads scene.panorama and keeps the scene for the light map.
+    bool load_scene(const Scene& scene, std::string* error);
+    // Sets (or, with nullopt, removes) the light. The light map is redrawn only when the light,
+    // scene or light-map options differ from the last drawn ones.
+    bool set_light(const std::optional<Light>& light, std::string* error);
+    void set_composite(const CompositeOptions& c) { options_.composite = c; }
+    // The camera as it will be drawn: clamped to the panorama (camera.h).
+    Camera clamp(const Camera& camera, int width, int height) const;
+    // Draws the clamped camera's view into framebuffer `fb` (display->framebuffer()).
+    bool draw(unsigned fb, int width, int height, const Camera& camera, std::string* error);
+
+    const GlCaps& caps() const { return caps_; }
+    const PanoramaTexture& panorama() const { return pano_; }
+    const PanoramaFrame& frame() const { return frame_; }
+    const LightmapPass& lightmap() const { return lightmap_; }
+    int tiles_drawn() const { return view_.tiles_drawn(); }
+    ~PanoramaRenderer();
+
+private:
+    RendererOptions options_;
+    GlCaps caps_;
+    ViewPass view_;
+    LightmapPass lightmap_;
+    PanoramaTexture pano_;
+    PanoramaFrame frame_;
+    std::optional<Scene> scene_;
+    bool light_on_ = false;
+};
+
+// "W", "WxH" -> ints; "a,b,c" -> doubles (command-line helpers shared by the commands).
+bool parse_size(const std::string& s, int* w, int* h);
+bool parse_doubles(const std::string& s, int count, double* out);
+
+} // namespace pl

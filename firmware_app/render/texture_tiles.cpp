@@ -1,0 +1,123 @@
+// texture_tiles.cpp: tile planning, border extraction and upload (see texture_tiles.h).
+#include "render/texture_tiles.h"
+#include <GLES2/gl2.h>
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include "app/log.h"
+
+namespace pl {
+namespace {
+bool is_pot(int v) { return v > 0 && (v & (v - 1)) == 0; }
+int round_up(int v, int m) { return (v + m - 1) / m * m; }
+
+// Splits `extent` into n cores, multiples of 16 except the last.
+std::vector<std::pair<int, int>> split(int extent, int max_core) {
+    int n = (extent + max_core - 1) / max_core;
+    int base = std::min(round_up((extent + n - 1) / n, 16), max_core / 16 * 16);
+    while (n > 1 && (n - 1) * base >= extent) --n;
+    while (extent - (n - 1) * base > max_core) ++n; // rounding down max_core can need one more
+    std::vector<std::pair<int, int>> out;
+    for (int i = 0; i < n; ++i) out.emplace_back(i * base, i + 1 < n ? base : extent - (n - 1) * base);
+    return out;
+}
+} // namespace
+
+TilePlan plan_tiles(int width, int height, int max_size, bool npot_repeat) {
+    TilePlan plan;
+    const bool repeat_ok = npot_repeat || (is_pot(width) && is_pot(height));
+    if (width <= max_size && height <= max_size && repeat_ok) {
+        plan.cores.push_back({0, 0, width, height});
+        return plan;
+    }
+    plan.border = kTileBorder;
+    const int max_core = std::max(16, max_size - 2 * kTileBorder);
+    const auto cols = split(width, max_core);
+    const auto rows = split(height, max_core);
+    plan.columns = int(cols.size());
+    plan.rows = int(rows.size());
+    for (const auto& r : rows)
+        for (const auto& c : cols) plan.cores.push_back({c.first, r.first, c.second, r.second});
+    return plan;
+}
+
+std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border) {
+    const int tw = core.w + 2 * border, th = core.h + 2 * border;
+    std::vector<unsigned char> out(size_t(tw) * size_t(th) * 4);
+    for (int y = 0; y < th; ++y) {
+        const int sy = std::clamp(core.y0 - border + y, 0, image.height - 1);
+        const unsigned char* src_row = image.rgba.data() + size_t(sy) * size_t(image.width) * 4;
+        unsigned char* dst = out.data() + size_t(y) * size_t(tw) * 4;
+        for (int x = 0; x < tw; ++x) {
+            int sx = (core.x0 - border + x) % image.width;
+            if (sx < 0) sx += image.width;
+            std::memcpy(dst + size_t(x) * 4, src_row + size_t(sx) * 4, 4);
+        }
+    }
+    return out;
+}
+
+int effective_max_texture_size(const GlCaps& caps, int override_max) {
+    int m = caps.max_texture_size;
+    if (const char* env = std::getenv("PANOLIGHT_MAX_TEXTURE_SIZE"); env && *env) {
+        const int v = std::atoi(env);
+        if (v > 0) m = std::min(m, v);
+    }
+    if (override_max > 0) m = std::min(m, override_max);
+    return std::max(m, 64);
+}
+
+bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, PanoramaTexture* out, std::string* error) {
+    destroy_panorama(out);
+    const TilePlan plan = plan_tiles(image.width, image.height, max_size, caps.npot_full);
+    out->width = image.width;
+    out->height = image.height;
+    out->border = plan.border;
+    out->columns = plan.columns;
+    out->rows = plan.rows;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (const TileRect& core : plan.cores) {
+        TextureTile tile;
+        tile.core = core;
+        tile.tex_width = core.w + 2 * plan.border;
+        tile.tex_height = core.h + 2 * plan.border;
+        const bool pot = is_pot(tile.tex_width) && is_pot(tile.tex_height);
+        // Mipmaps need NPOT support (or a POT tile) and explicit gradients in the shader: with
+        // implicit derivatives the azimuth wrap would pick the smallest mip along the seam.
+        const bool mip = caps.explicit_gradients && (caps.npot_full || pot);
+        glGenTextures(1, &tile.texture);
+        glBindTexture(GL_TEXTURE_2D, tile.texture);
+        if (plan.border == 0) {
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         image.rgba.data());
+        } else {
+            const std::vector<unsigned char> px = tile_pixels(image, core, plan.border);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tile.tex_width, tile.tex_height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         px.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, plan.border == 0 ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        if (mip) glGenerateMipmap(GL_TEXTURE_2D);
+        out->mipmapped = mip;
+        out->tiles.push_back(tile);
+        if (std::string e = gl_error_message("uploading the panorama"); !e.empty()) {
+            *error = e + " (tile " + std::to_string(tile.tex_width) + "x" + std::to_string(tile.tex_height) + ")";
+            destroy_panorama(out);
+            return false;
+        }
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    PL_DEBUG("panorama %dx%d: %dx%d tile(s), border %d, mipmaps %d", image.width, image.height, plan.columns, plan.rows,
+             plan.border, int(out->mipmapped));
+    return true;
+}
+
+void destroy_panorama(PanoramaTexture* t) {
+    for (TextureTile& tile : t->tiles)
+        if (tile.texture) glDeleteTextures(1, &tile.texture);
+    t->tiles.clear();
+}
+
+} // namespace pl

@@ -1,0 +1,54 @@
+// texture_tiles.h: a panorama as GL textures. One texture when it fits (GL_REPEAT across the
+// azimuth seam); otherwise tiles no larger than the GPU's maximum, each with a border of
+// neighbouring texels (wrapped across the seam, clamped at the top and bottom), so bilinear and
+// mip filtering at a tile's edge read the same texels an untiled texture would.
+#pragma once
+#include <string>
+#include <vector>
+#include "render/gl_program.h"
+#include "render/image_load.h"
+
+namespace pl {
+
+// The part of the panorama one tile draws, in panorama pixels.
+struct TileRect {
+    int x0 = 0, y0 = 0, w = 0, h = 0;
+};
+
+struct TilePlan {
+    int border = 0;          // texels of neighbour on every side of each tile (0: single texture)
+    int columns = 1, rows = 1;
+    std::vector<TileRect> cores; // row-major
+};
+
+// Pure planning: max_size is the largest texture side allowed; npot_repeat says GL_REPEAT and
+// mipmaps work at this size. Cores are multiples of 16 pixels apart, so mip levels 0-4 of a tile
+// see the same 2x2 blocks as an untiled texture.
+TilePlan plan_tiles(int width, int height, int max_size, bool npot_repeat);
+inline constexpr int kTileBorder = 16;
+
+// The tile's texels with its border: (w + 2b) x (h + 2b) RGBA, columns wrapped, rows clamped.
+std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border);
+
+struct TextureTile {
+    unsigned texture = 0;
+    TileRect core;
+    int tex_width = 0, tex_height = 0;
+};
+
+struct PanoramaTexture {
+    int width = 0, height = 0; // the panorama's size
+    int border = 0;
+    int columns = 1, rows = 1;
+    bool mipmapped = false;
+    std::vector<TextureTile> tiles;
+};
+
+// The largest texture side to use: GL's, lowered by `override_max` (> 0) or by
+// $PANOLIGHT_MAX_TEXTURE_SIZE (the debug knob that forces tiling on any GPU).
+int effective_max_texture_size(const GlCaps& caps, int override_max);
+
+bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, PanoramaTexture* out, std::string* error);
+void destroy_panorama(PanoramaTexture* texture);
+
+} // namespace pl

@@ -1,0 +1,44 @@
+// view.frag.glsl: the panorama view. Per pixel: ray -> panorama uv (projection.glsl) -> this
+// tile's texel -> explicit-gradient sample, then the light map composited over the photo.
+// A panorama in several tiles is drawn once per visible tile; each pixel belongs to exactly one
+// tile's core (half-open ranges in panorama pixels), the others discard it.
+PL_VARYING vec3 v_ray;
+uniform sampler2D u_photo;
+uniform vec3 u_ray_dx;        // ray step per pixel to the right
+uniform vec3 u_ray_dy;        // ray step per pixel up
+uniform vec4 u_frame;         // projection (see projection.glsl)
+uniform vec2 u_pano_size;     // panorama W, H in pixels
+uniform vec3 u_tile_map;      // x: tile centre column; y: texture x of that centre; z: texture y - panorama y
+uniform vec2 u_tile_inv_size; // 1 / tile texture size
+uniform vec4 u_tile_core;     // panorama pixel range [x, y) x [z, w) this tile draws
+#ifdef PL_LIGHT
+uniform sampler2D u_light;
+uniform vec4 u_light_map;     // x: light map W, y: its border columns, z: texture width, w: gain
+uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
+#endif
+
+void main() {
+    vec2 uv, uvdx, uvdy;
+    pl_dir_to_uv_grad(v_ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
+    vec2 p = uv * u_pano_size;
+    if (p.x < u_tile_core.x || p.x >= u_tile_core.y || p.y < u_tile_core.z || p.y >= u_tile_core.w) discard;
+    // Column relative to the tile centre, wrapped into [-W/2, W/2): continuous over the tile and
+    // its border even where the tile holds the azimuth seam.
+    float rel = p.x - u_tile_map.x;
+    rel -= u_pano_size.x * floor(rel / u_pano_size.x + 0.5);
+    vec2 tc = vec2(rel + u_tile_map.y, p.y + u_tile_map.z) * u_tile_inv_size;
+    vec2 gscale = u_pano_size * u_tile_inv_size;
+    vec4 colour = PL_TEXGRAD(u_photo, tc, uvdx * gscale, uvdy * gscale);
+#ifdef PL_LIGHT
+    // The light map has a wrapped border column on each side, so bilinear is seamless too.
+    vec2 ltc = vec2((uv.x * u_light_map.x + u_light_map.y) / u_light_map.z, uv.y);
+    vec3 light = PL_TEX(u_light, ltc).rgb;
+#ifdef PL_LIGHT_ALPHA
+    colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_map.w, 0.0, 1.0));
+#else
+    // photo * (1 + gain * light) in linear light, applied to the gamma-2.2 encoded photo.
+    colour.rgb = colour.rgb * pow(vec3(1.0) + u_light_map.w * light, vec3(1.0 / 2.2));
+#endif
+#endif
+    PL_FRAG_COLOUR = vec4(colour.rgb, 1.0);
+}
