@@ -3,6 +3,7 @@
 #include "app/config.h"
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -46,14 +47,25 @@ public:
 
     void error(const toml::source_region& where, const std::string& key, const std::string& why) {
         ++count_;
-        if (errors_) errors_->push_back(line(where) + "key '" + key + "': " + why);
+        errors_found_.push_back({where.begin.line, line(where) + "key '" + key + "': " + why});
     }
     void warn(const toml::source_region& where, const std::string& key, const std::string& why) {
-        if (warnings_) warnings_->push_back(line(where) + "warning: key '" + key + "': " + why);
+        warnings_found_.push_back({where.begin.line, line(where) + "warning: key '" + key + "': " + why});
     }
     void parse_error(const toml::source_region& where, const std::string& why) {
         ++count_;
-        if (errors_) errors_->push_back(line(where) + "syntax: " + why);
+        errors_found_.push_back({where.begin.line, line(where) + "syntax: " + why});
+    }
+    // Hands the messages over in line order (they are found table by table).
+    void flush() {
+        auto put = [](std::vector<Found>& found, std::vector<std::string>* to) {
+            std::stable_sort(found.begin(), found.end(),
+                             [](const Found& a, const Found& b) { return a.line < b.line; });
+            if (to) for (Found& f : found) to->push_back(std::move(f.text));
+            found.clear();
+        };
+        put(errors_found_, errors_);
+        put(warnings_found_, warnings_);
     }
 
     // Reports every key of `t` that the schema does not know.
@@ -174,9 +186,14 @@ private:
         return file_ + ":" + std::to_string(where.begin.line) + ": ";
     }
 
+    struct Found {
+        toml::source_index line;
+        std::string text;
+    };
     std::string file_;
     std::vector<std::string>* errors_;
     std::vector<std::string>* warnings_;
+    std::vector<Found> errors_found_, warnings_found_;
     int count_ = 0;
 };
 
@@ -227,14 +244,17 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
     const toml::table* in = r.table(root, "", "input");
     if (!in) return;
     const std::string p = "input.";
-    r.check_keys(*in, p, {"backend", "spec", "long_press_s", "gpio", "hid", "evdev", "mock"});
+    r.check_keys(*in, p, {"backend", "spec", "long_press_ms", "reopen_interval_ms", "gpio", "hid", "evdev", "mock"});
     std::string backend = "auto";
     const bool has_backend = r.choice(*in, p, "backend", {"auto", "keyboard", "mock", "gpio", "hid", "evdev"}, &backend);
-    r.number(*in, p, "long_press_s", &c->input.long_press_s, 0.1, 10.0);
+    int64_t v = 0;
+    if (r.integer(*in, p, "long_press_ms", &v, 100, 10000)) c->input.long_press_ms = static_cast<int>(v);
+    if (r.integer(*in, p, "reopen_interval_ms", &v, 1, 1000)) c->input.reopen_interval_ms = static_cast<int>(v);
 
     std::string spec;
     const bool has_spec = r.string(*in, p, "spec", &spec);
     if (has_spec) {
+        // Only the form is checked here; the input backend parses the rest when it opens.
         static const char* prefixes[] = {"gpio:", "hid:", "evdev:", "mock:"};
         bool ok = spec == "auto" || spec == "keyboard";
         for (const char* pre : prefixes) ok = ok || (spec.rfind(pre, 0) == 0 && spec.size() > std::string(pre).size());
@@ -243,11 +263,9 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
                     "must be auto, keyboard, gpio:..., hid:..., evdev:... or mock:FILE, got \"" + spec + "\"");
         } else {
             c->input.spec = spec;
-            const size_t slash = spec.find("/dev/");
-            if (slash != std::string::npos) {
-                const std::string dev = spec.substr(slash, spec.find(',', slash) - slash);
-                warn_missing_device(r, *in, p + "spec", "spec", dev);
-            }
+            const size_t dev = spec.find("/dev/");
+            if (dev != std::string::npos)
+                warn_missing_device(r, *in, p + "spec", "spec", spec.substr(dev, spec.find(',', dev) - dev));
         }
         if (has_backend && backend != "auto")
             r.error(in->get("backend")->source(), p + "backend",
@@ -259,15 +277,14 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
     const toml::table* hid = r.table(*in, p, "hid");
     const toml::table* evdev = r.table(*in, p, "evdev");
     const toml::table* mock = r.table(*in, p, "mock");
-    std::string built;
     if (gpio) {
         const std::string g = "input.gpio.";
-        r.check_keys(*gpio, g, {"chip", "a", "b", "sw", "step", "debounce_ms", "active_low"});
-        std::string chip, a, b, sw, step = "full";
-        int64_t debounce = -1;
-        bool active_low = false, has_active_low = false;
+        r.check_keys(*gpio, g, {"chip", "a", "b", "sw", "steps", "rest", "debounce_us", "sw_active", "reverse"});
+        std::string chip, a, b, sw, rest, sw_active;
+        int64_t steps = -1, debounce = -1;
+        bool reverse = false;
         if (!gpio->get("chip")) {
-            r.error(gpio->source(), g + "chip", "missing (a gpiochip label, name or /dev path)");
+            r.error(gpio->source(), g + "chip", "missing (a gpiochip label such as \"pinctrl-bcm2711\", or a /dev path)");
         } else if (r.string(*gpio, g, "chip", &chip)) {
             if (!spec_value_ok(chip)) r.error(gpio->get("chip")->source(), g + "chip", "must be non-empty without ','");
             else warn_missing_device(r, *gpio, g + "chip", "chip", chip);
@@ -280,56 +297,66 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
         if (has_a && has_b && a == b) r.error(gpio->get("b")->source(), g + "b", "must differ from a");
         if (has_sw && ((has_a && sw == a) || (has_b && sw == b)))
             r.error(gpio->get("sw")->source(), g + "sw", "must differ from a and b");
-        r.choice(*gpio, g, "step", {"full", "half", "quarter"}, &step);
-        r.integer(*gpio, g, "debounce_ms", &debounce, 0, 100);
-        has_active_low = r.boolean(*gpio, g, "active_low", &active_low);
-        built = "gpio:chip=" + chip + ",a=" + a + ",b=" + b;
+        if (r.integer(*gpio, g, "steps", &steps, 1, 4) && steps == 3) {
+            r.error(gpio->get("steps")->source(), g + "steps", "must be 4, 2 or 1 (edges per detent)");
+            steps = -1;
+        }
+        const bool has_rest = r.choice(*gpio, g, "rest", {"00", "11"}, &rest);
+        r.integer(*gpio, g, "debounce_us", &debounce, 0, 1000000);
+        const bool has_active = r.choice(*gpio, g, "sw_active", {"low", "high"}, &sw_active);
+        const bool has_reverse = r.boolean(*gpio, g, "reverse", &reverse);
+        std::string built = "gpio:chip=" + chip + ",a=" + a + ",b=" + b;
         if (has_sw) built += ",sw=" + sw;
-        built += ",step=" + step;
-        if (debounce >= 0) built += ",debounce_ms=" + std::to_string(debounce);
-        if (has_active_low) built += std::string(",active_low=") + (active_low ? "1" : "0");
+        if (steps > 0) built += ",steps=" + std::to_string(steps);
+        if (has_rest) built += ",rest=" + rest;
+        if (debounce >= 0) built += ",debounce_us=" + std::to_string(debounce);
+        if (has_active) built += ",sw_active=" + sw_active;
+        if (has_reverse) built += std::string(",reverse=") + (reverse ? "1" : "0");
         if (backend == "gpio") c->input.spec = built;
     }
     if (hid) {
         const std::string h = "input.hid.";
-        r.check_keys(*hid, h, {"vid", "pid", "usage_page", "usage", "path"});
-        int64_t vid = -1, pid = -1, page = -1, usage = -1;
-        std::string path;
+        r.check_keys(*hid, h, {"vid", "pid", "usage", "path", "per_detent"});
+        int64_t vid = -1, pid = -1, per_detent = -1;
+        std::string usage, path;
         r.integer(*hid, h, "vid", &vid, 0, 0xffff);
         r.integer(*hid, h, "pid", &pid, 0, 0xffff);
-        r.integer(*hid, h, "usage_page", &page, 0, 0xffff);
-        r.integer(*hid, h, "usage", &usage, 0, 0xffff);
+        r.choice(*hid, h, "usage", {"radial", "consumer", "shuttle"}, &usage);
+        r.integer(*hid, h, "per_detent", &per_detent, 1, 1000000);
         if (r.string(*hid, h, "path", &path)) {
             if (!spec_value_ok(path)) r.error(hid->get("path")->source(), h + "path", "must be non-empty without ','");
             else warn_missing_device(r, *hid, h + "path", "path", path);
         }
-        if (pid >= 0 && vid < 0) r.error(hid->get("pid")->source(), h + "pid", "needs input.hid.vid too");
-        if (usage >= 0 && page < 0) r.error(hid->get("usage")->source(), h + "usage", "needs input.hid.usage_page too");
-        built = "hid:";
+        if (!hid->get("vid") && !hid->get("pid") && !hid->get("usage") && !hid->get("path"))
+            r.error(hid->source(), h + "vid", "missing: give vid/pid, usage or path");
+        std::string built = "hid:";
         std::string sep;
         auto add = [&](const std::string& kv) { built += sep + kv; sep = ","; };
         if (vid >= 0) add("vid=" + hex4(vid));
         if (pid >= 0) add("pid=" + hex4(pid));
-        if (page >= 0) add("usage_page=" + hex4(page));
-        if (usage >= 0) add("usage=" + hex4(usage));
+        if (!usage.empty()) add("usage=" + usage);
         if (!path.empty()) add("path=" + path);
-        if (sep.empty()) add("any");
+        if (per_detent > 0) add("per_detent=" + std::to_string(per_detent));
         if (backend == "hid") c->input.spec = built;
     }
     if (evdev) {
         const std::string e = "input.evdev.";
-        r.check_keys(*evdev, e, {"device", "grab"});
-        std::string device;
-        bool grab = true;
-        if (r.string(*evdev, e, "device", &device)) {
-            if (!spec_value_ok(device)) r.error(evdev->get("device")->source(), e + "device", "must be non-empty without ','");
+        r.check_keys(*evdev, e, {"device", "name", "grab"});
+        std::string device, name;
+        const bool has_device = r.string(*evdev, e, "device", &device);
+        const bool has_name = r.string(*evdev, e, "name", &name);
+        if (has_device) {
+            if (device.empty() || device[0] != '/' || device.find(',') != std::string::npos)
+                r.error(evdev->get("device")->source(), e + "device", "must be an absolute path such as /dev/input/by-id/...-event-mouse");
             else warn_missing_device(r, *evdev, e + "device", "device", device);
-        } else if (!evdev->get("device")) {
-            r.error(evdev->source(), e + "device", "missing (an event device path, e.g. /dev/input/by-id/...)");
         }
-        r.boolean(*evdev, e, "grab", &grab);
-        built = "evdev:device=" + device + ",grab=" + (grab ? "1" : "0");
-        if (backend == "evdev") c->input.spec = built;
+        if (has_name && !spec_value_ok(name)) r.error(evdev->get("name")->source(), e + "name", "must be non-empty without ','");
+        if (evdev->get("device") && evdev->get("name"))
+            r.error(evdev->get("name")->source(), e + "name", "give either device or name, not both");
+        else if (!evdev->get("device") && !evdev->get("name"))
+            r.error(evdev->source(), e + "device", "missing: give device (a path) or name (part of the device's name)");
+        r.boolean(*evdev, e, "grab", &c->input.grab);
+        if (backend == "evdev") c->input.spec = has_device ? "evdev:" + device : "evdev:name=" + name;
     }
     if (mock) {
         const std::string m = "input.mock.";
@@ -537,6 +564,7 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
         root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
         r.parse_error(e.source(), std::string(e.description()));
+        r.flush();
         return false;
     }
     r.check_keys(root, "", {"scene", "display", "input", "knob", "demo", "location", "log"});
@@ -550,13 +578,18 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
     read_knob(r, root, &c);
     read_demo(r, root, &c);
     read_log(r, root, &c);
-    if (r.error_count() > 0) return false;
+    if (r.error_count() > 0) {
+        r.flush();
+        return false;
+    }
     // What each key allowed on its own must also hold together (the controller's own check).
     std::string why;
     if (!validate_control_settings(c.control, &why)) {
         r.error(root.source(), "knob", why);
+        r.flush();
         return false;
     }
+    r.flush();
     if (out) *out = c;
     return true;
 }

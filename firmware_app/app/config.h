@@ -18,12 +18,15 @@ struct DisplayConfig {
 };
 
 struct InputConfig {
-    // The backend spec `panolight run --input` takes: auto | keyboard | mock:FILE |
-    // gpio:chip=...,a=...,b=...[,sw=...][,steps=...] | hid:... | evdev:... . Either given as
-    // `input.spec`, or built from the [input.gpio] / [input.hid] / [input.evdev] table that
-    // `input.backend` names (docs/config.md).
+    // The backend spec `panolight run --input` takes (docs/input.md): auto | keyboard |
+    // mock:FILE | gpio:chip=...,a=...,b=...[,sw=...][,steps=...] | hid:... | evdev:... . Either
+    // given whole as `input.spec`, or built from the [input.gpio] / [input.hid] / [input.evdev] /
+    // [input.mock] table that `input.backend` names (docs/config.md).
     std::string spec = "auto";
-    double long_press_s = 0.8;     // button held this long sends long_press
+    // InputOptions (input/input.h) for every backend.
+    int long_press_ms = 800;       // a press held this long also sends long_press
+    int reopen_interval_ms = 250;  // a lost device is looked for this often
+    bool grab = true;              // evdev: EVIOCGRAB so nothing else reacts to the knob
 };
 
 struct LogConfig {
