@@ -67,7 +67,7 @@ qemu=(qemu-system-x86_64
   -machine pc,accel=tcg -cpu max -smp 1 -m 512M
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
-  -append "console=ttyS0 quiet loglevel=3 panic=-1 hwsim_work=$work"
+  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work"
   -fsdev local,id=hostroot,path=/,security_model=none,readonly=on,multidevs=remap
   -device virtio-9p-pci,fsdev=hostroot,mount_tag=hostroot
   -fsdev local,id=work,path="$work",security_model=none,multidevs=remap

@@ -21,6 +21,13 @@ if(HIDAPI_FOUND)
   target_link_libraries(hwsim_hid_probe PRIVATE pl_warnings PkgConfig::HIDAPI)
 endif()
 
+if(TARGET pl_input)
+  # The app's own backends (libgpiod, hidapi) against the guest's kernel, without the run loop.
+  add_executable(hwsim_input_events hwsim_input_events.cpp)
+  target_compile_features(hwsim_input_events PRIVATE cxx_std_20)
+  target_link_libraries(hwsim_input_events PRIVATE pl_input pl_warnings)
+endif()
+
 set(hwsim_run_guest ${CMAKE_SOURCE_DIR}/scripts/hwsim/run-guest.sh)
 set(hwsim_env
   HWSIM_GPIO_DRIVER=$<TARGET_FILE:hwsim_gpio_driver>
@@ -29,6 +36,9 @@ set(hwsim_env
   HWSIM_CHECK_TRACE=${CMAKE_SOURCE_DIR}/scripts/hwsim/check_trace.py)
 if(HIDAPI_FOUND)
   list(APPEND hwsim_env HWSIM_HID_PROBE=$<TARGET_FILE:hwsim_hid_probe>)
+endif()
+if(TARGET hwsim_input_events)
+  list(APPEND hwsim_env HWSIM_INPUT_EVENTS=$<TARGET_FILE:hwsim_input_events>)
 endif()
 if(TARGET panolight)
   list(APPEND hwsim_env PANOLIGHT_BIN=$<TARGET_FILE:panolight>)
@@ -49,6 +59,16 @@ endfunction()
 hwsim_add_test(gpio_edges gpio_edges.sh)
 if(HIDAPI_FOUND)
   hwsim_add_test(hid_hotplug hid_hotplug.sh)
+endif()
+
+# The app's input backends (pl_input) against the kernel.
+if(TARGET hwsim_input_events)
+  if(GPIOD_FOUND)
+    hwsim_add_test(input_gpio input_gpio.sh)
+  endif()
+  if(HIDAPI_FOUND)
+    hwsim_add_test(input_hid input_hid.sh)
+  endif()
 endif()
 
 # The app: `panolight run` against the simulated encoder and knob.

@@ -126,6 +126,12 @@ bool opened_by_another_process(const std::vector<std::string>& nodes) {
     return false;
 }
 
+int64_t now_ns() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
 int64_t now_ms() {
     timespec ts{};
     ::clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -166,6 +172,9 @@ public:
         ev.u.create2.product = options_.product;
         ev.u.create2.version = 1;
         if (!send(ev, error)) return false;
+        // The plug instant on CLOCK_MONOTONIC, for tests that time the reader's reconnect.
+        std::printf("plug t_ns=%lld\n", static_cast<long long>(now_ns()));
+        std::fflush(stdout);
         created_ = true;
         started_ = opened_ = false;
         ++plugs_;
@@ -187,6 +196,8 @@ public:
         uhid_event ev{};
         ev.type = UHID_DESTROY;
         if (!send(ev, error)) return false;
+        std::printf("unplug t_ns=%lld\n", static_cast<long long>(now_ns()));
+        std::fflush(stdout);
         created_ = started_ = opened_ = false;
         return true;
     }
