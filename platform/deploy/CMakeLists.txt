@@ -15,9 +15,22 @@ else()
   set(pl_udev_default ${CMAKE_INSTALL_PREFIX}/lib/udev/rules.d)
   set(pl_sysusers_default ${CMAKE_INSTALL_PREFIX}/lib/sysusers.d)
 endif()
-set(PANOLIGHT_SYSTEMD_UNIT_DIR ${pl_unit_default} CACHE PATH "where panolight.service is installed")
-set(PANOLIGHT_UDEV_RULES_DIR ${pl_udev_default} CACHE PATH "where 60-panolight.rules is installed")
-set(PANOLIGHT_SYSUSERS_DIR ${pl_sysusers_default} CACHE PATH "where the sysusers.d file is installed")
+# Empty cache values follow the prefix (a cached default would stick after a prefix change).
+set(PANOLIGHT_SYSTEMD_UNIT_DIR "" CACHE PATH "where panolight.service is installed (empty: from the prefix)")
+set(PANOLIGHT_UDEV_RULES_DIR "" CACHE PATH "where 60-panolight.rules is installed (empty: from the prefix)")
+set(PANOLIGHT_SYSUSERS_DIR "" CACHE PATH "where the sysusers.d file is installed (empty: from the prefix)")
+set(pl_unit_dir ${PANOLIGHT_SYSTEMD_UNIT_DIR})
+set(pl_udev_dir ${PANOLIGHT_UDEV_RULES_DIR})
+set(pl_sysusers_dir ${PANOLIGHT_SYSUSERS_DIR})
+if(NOT pl_unit_dir)
+  set(pl_unit_dir ${pl_unit_default})
+endif()
+if(NOT pl_udev_dir)
+  set(pl_udev_dir ${pl_udev_default})
+endif()
+if(NOT pl_sysusers_dir)
+  set(pl_sysusers_dir ${pl_sysusers_default})
+endif()
 
 set(PANOLIGHT_BIN_DIR ${CMAKE_INSTALL_FULL_BINDIR})
 set(PANOLIGHT_CONFIG_DIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/panolight)
@@ -25,15 +38,16 @@ set(PANOLIGHT_DATA_DIR ${CMAKE_INSTALL_FULL_DATADIR}/panolight)
 set(PANOLIGHT_DOC_DIR ${CMAKE_INSTALL_FULL_DOCDIR})
 configure_file(panolight.service.in ${CMAKE_CURRENT_BINARY_DIR}/panolight.service @ONLY)
 
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/panolight.service DESTINATION ${PANOLIGHT_SYSTEMD_UNIT_DIR})
-install(FILES 60-panolight.rules DESTINATION ${PANOLIGHT_UDEV_RULES_DIR})
-install(FILES panolight.sysusers DESTINATION ${PANOLIGHT_SYSUSERS_DIR} RENAME panolight.conf)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/panolight.service DESTINATION ${pl_unit_dir})
+install(FILES 60-panolight.rules DESTINATION ${pl_udev_dir})
+install(FILES panolight.sysusers DESTINATION ${pl_sysusers_dir} RENAME panolight.conf)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION ${PANOLIGHT_DATA_DIR}/shaders
         FILES_MATCHING PATTERN "*.glsl")
-# The bundled room without its generator sources (POV-Ray scene, tool): the player needs only
-# the panoramas and the scene files.
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/content/ DESTINATION ${PANOLIGHT_DATA_DIR}/content
-        PATTERN "src" EXCLUDE PATTERN "panolight.toml" EXCLUDE)
+# Each bundled room as /usr/share/panolight/<room>/ (the run loop's default scene is
+# .../brick_room/scene.toml), without its generator sources (POV-Ray scene, tool) or the
+# reference renders the tests compare against: the player needs the panoramas and scene files.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/content/ DESTINATION ${PANOLIGHT_DATA_DIR}
+        PATTERN "src" EXCLUDE PATTERN "reference_*" EXCLUDE PATTERN "panolight.toml" EXCLUDE)
 if(EXISTS ${CMAKE_SOURCE_DIR}/docs/kiosk.md)
   install(FILES ${CMAKE_SOURCE_DIR}/docs/kiosk.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endif()
@@ -42,13 +56,15 @@ endif()
 set(PANOLIGHT_INSTALLED_FILES
   ${PANOLIGHT_BIN_DIR}/panolight
   ${PANOLIGHT_CONFIG_DIR}/panolight.toml
-  ${PANOLIGHT_SYSTEMD_UNIT_DIR}/panolight.service
-  ${PANOLIGHT_UDEV_RULES_DIR}/60-panolight.rules
-  ${PANOLIGHT_SYSUSERS_DIR}/panolight.conf
+  ${pl_unit_dir}/panolight.service
+  ${pl_udev_dir}/60-panolight.rules
+  ${pl_sysusers_dir}/panolight.conf
   ${PANOLIGHT_DATA_DIR}/shaders/view.frag.glsl
-  ${PANOLIGHT_DATA_DIR}/content/brick_room/scene.toml
-  ${PANOLIGHT_DATA_DIR}/content/brick_room/room_cyl.jpg
+  ${PANOLIGHT_DATA_DIR}/brick_room/scene.toml
+  ${PANOLIGHT_DATA_DIR}/brick_room/room_cyl.jpg
+  ${PANOLIGHT_DATA_DIR}/brick_room/room_equirect.jpg
   CACHE INTERNAL "")
+set(PANOLIGHT_INSTALLED_UNIT_DIR ${pl_unit_dir} CACHE INTERNAL "")
 set(PANOLIGHT_UNIT_FILE ${CMAKE_CURRENT_BINARY_DIR}/panolight.service CACHE INTERNAL "")
 
 # --- the .deb ---------------------------------------------------------------------------------
@@ -67,8 +83,8 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "panolight maintainers <panolight@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "kiosk panorama player with a knob-driven sun patch")
 set(CPACK_PACKAGE_DESCRIPTION "Shows a panorama fullscreen on KMS/DRM (Raspberry Pi 4 class hardware) and
- draws where sunlight through the room's windows falls, driven by a rotary knob
- (GPIO, Surface Dial, ShuttleXpress) or a demo cycle. Runs as a systemd service.")
+draws where sunlight through the room's windows falls, driven by a rotary knob
+(GPIO, Surface Dial, ShuttleXpress) or a demo cycle. Runs as a systemd service.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

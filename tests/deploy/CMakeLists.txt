@@ -11,7 +11,12 @@ set_tests_properties(deploy.unit_verify PROPERTIES LABELS deploy SKIP_RETURN_COD
 
 add_test(NAME deploy.install
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DDESTDIR=${CMAKE_CURRENT_BINARY_DIR}/install_root
-          "-DEXPECTED=${PANOLIGHT_INSTALLED_FILES}" -DUNIT_DIR=${PANOLIGHT_SYSTEMD_UNIT_DIR}
+          "-DEXPECTED=${PANOLIGHT_INSTALLED_FILES}" -DUNIT_DIR=${PANOLIGHT_INSTALLED_UNIT_DIR}
           -DBIN=${CMAKE_INSTALL_FULL_BINDIR}/panolight -DCONFIG=${CMAKE_INSTALL_FULL_SYSCONFDIR}/panolight/panolight.toml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(deploy.install PROPERTIES LABELS deploy)
+
+add_test(NAME deploy.sysusers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sysusers.sh ${CMAKE_SOURCE_DIR}/platform/deploy/panolight.sysusers
+          ${CMAKE_CURRENT_BINARY_DIR}/sysusers_root)
+set_tests_properties(deploy.sysusers PROPERTIES LABELS deploy SKIP_RETURN_CODE 77)
