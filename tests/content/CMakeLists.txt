@@ -1,0 +1,29 @@
+# Content tests: the bundled room's committed files are there and agree with their scene files
+# (content_tests, label `content`), and, when POV-Ray is installed, the generator still runs at
+# a tiny size and its sun mask still matches the analytic one (content_generator_tiny).
+
+# Debian's OpenImageIO config names /usr/include/opencv4 even without libopencv-dev installed;
+# drop include folders that do not exist so the target configures (same fix as tests/geometry).
+get_target_property(_content_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_content_oiio_inc)
+  set(_content_oiio_ok "")
+  foreach(_d ${_content_oiio_inc})
+    if(EXISTS "${_d}" OR _d MATCHES "^\\$<")
+      list(APPEND _content_oiio_ok "${_d}")
+    endif()
+  endforeach()
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_content_oiio_ok}")
+endif()
+
+add_executable(content_tests test_brick_room.cpp)
+target_compile_definitions(content_tests PRIVATE PANOLIGHT_CONTENT_DIR="${PANOLIGHT_CONTENT_DIR}")
+target_link_libraries(content_tests PRIVATE tomlplusplus::tomlplusplus OpenImageIO::OpenImageIO
+  glm::glm GTest::gtest_main pl_warnings)
+gtest_discover_tests(content_tests PROPERTIES LABELS content DISCOVERY_TIMEOUT 60)
+
+find_program(PANOLIGHT_POVRAY povray)
+if(PANOLIGHT_POVRAY)
+  add_test(NAME content_generator_tiny
+    COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/make_brick_room.sh --tiny --out ${CMAKE_CURRENT_BINARY_DIR}/brick_room_tiny)
+  set_tests_properties(content_generator_tiny PROPERTIES LABELS content TIMEOUT 60)
+endif()
