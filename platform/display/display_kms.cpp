@@ -56,6 +56,13 @@ public:
 
 private:
     void release(const FlipOutcome& outcome) { gbm_egl_release(&gbm_, bo_of(outcome.release)); }
+    // No monitor: frames are dropped at the tick rate (no vblank paces the loop), and count as
+    // presented, since there is nothing to present to and a restart would not bring it back.
+    void drop_while_lost(int64_t now) {
+        waiting_for_tick_ = true;
+        flip_.last_present_ns = now;
+        flip_.consecutive_timeouts = 0;
+    }
     void handle_drm_events();
     void check_connector(bool force_probe);
     void wait_for_pending_flip(int timeout_ms);
@@ -144,6 +151,10 @@ bool KmsDisplay::present(std::string* error) {
         *error = "kms: " + hotplug_error_;
         return false;
     }
+    if (std::string sick = flip_health(flip_); !sick.empty()) {
+        *error = "kms: " + out_.connector_name + ": " + sick; // exit; systemd restarts us
+        return false;
+    }
     // The contract is to wait for ready_for_frame(); if the loop did not, wait here rather
     // than fail (the kernel would answer EBUSY).
     if (!flip_ready(flip_)) wait_for_pending_flip(static_cast<int>(kFlipTimeoutNs / 1'000'000));
@@ -164,7 +175,7 @@ bool KmsDisplay::present(std::string* error) {
         if (!kms_output_modeset(&out_, fb, static_cast<uint32_t>(gbm_.width), static_cast<uint32_t>(gbm_.height), &why)) {
             gbm_egl_release(&gbm_, bo);
             if (lost_) {
-                waiting_for_tick_ = true;
+                drop_while_lost(now);
                 return true;
             }
             *error = "kms: " + why;
@@ -179,8 +190,8 @@ bool KmsDisplay::present(std::string* error) {
     FlipOutcome outcome = flip_queued(flip_, token(bo), err, now);
     release(outcome);
     if (!outcome.error.empty()) {
-        if (lost_) { // no monitor: drop frames quietly at the tick rate until it is back
-            waiting_for_tick_ = true;
+        if (lost_) {
+            drop_while_lost(now);
             return true;
         }
         *error = "kms: " + outcome.error;
@@ -254,6 +265,7 @@ void KmsDisplay::dispatch() {
     if (wake.drm_readable) handle_drm_events();
     if (wake.tick) {
         release(flip_check_timeout(flip_, monotonic_ns(), kFlipTimeoutNs));
+        if (lost_) flip_.consecutive_timeouts = 0; // no monitor, no vblank: not a driver fault
         waiting_for_tick_ = false;
         if (!watch_.have_udev() && ++ticks_ % kHotplugReprobeTicks == 0) check_connector(false);
     }

@@ -57,6 +57,7 @@ FlipOutcome flip_completed(FlipMachine& m, int64_t timestamp_ns) {
         ++m.stray_events; // e.g. the event of a flip already given up by flip_check_timeout
         return {};
     }
+    m.consecutive_timeouts = 0;
     return complete(m, timestamp_ns);
 }
 
@@ -77,7 +78,14 @@ FlipOutcome flip_modeset_done(FlipMachine& m, FlipBuffer buffer, int64_t now_ns)
 FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_ns) {
     if (m.state != FlipMachine::State::pending || now_ns - m.queued_ns < timeout_ns) return {};
     ++m.timeouts;
+    ++m.consecutive_timeouts;
     return complete(m, now_ns);
+}
+
+std::string flip_health(const FlipMachine& m) {
+    if (m.consecutive_timeouts < kFlipMaxConsecutiveTimeouts) return {};
+    return "page flips stopped completing (" + std::to_string(m.consecutive_timeouts) +
+           " flip events missing in a row)";
 }
 
 } // namespace pl

@@ -5,7 +5,8 @@
 //   idle --queue ok--> pending --flip event--> idle (previous on-screen buffer released)
 //   idle --EBUSY-----> idle (frame dropped, its buffer released; too many in a row = error)
 //   idle --other errno-> idle + error (buffer released)
-//   pending --no event for timeout_ns--> idle (treated as shown: never wedge the kiosk)
+//   pending --no event for timeout_ns--> idle (treated as shown: one lost event must not wedge
+//            the kiosk; kFlipMaxConsecutiveTimeouts in a row = error, so the watchdog restarts it)
 #pragma once
 #include <cstdint>
 #include <string>
@@ -22,10 +23,12 @@ struct FlipMachine {
     int64_t queued_ns = 0;
     int64_t last_present_ns = 0; // CLOCK_MONOTONIC of the last completed flip or modeset
     int consecutive_busy = 0;
+    int consecutive_timeouts = 0;
     uint64_t flips = 0, dropped = 0, stray_events = 0, timeouts = 0;
 };
 
-inline constexpr int kFlipMaxConsecutiveBusy = 120; // about 2 s of frames at 60 Hz
+inline constexpr int kFlipMaxConsecutiveBusy = 120;   // about 2 s of frames at 60 Hz
+inline constexpr int kFlipMaxConsecutiveTimeouts = 3; // flips stopped completing: not a hiccup
 
 // What the caller must do after an event: give `release` back to the GBM surface, and fail
 // present() with `error` when it is not empty.
@@ -44,5 +47,7 @@ FlipOutcome flip_completed(FlipMachine& m, int64_t timestamp_ns);
 FlipOutcome flip_modeset_done(FlipMachine& m, FlipBuffer buffer, int64_t now_ns);
 // Periodic check: a flip pending longer than timeout_ns is treated as completed at now_ns.
 FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_ns);
+// Empty, or why presenting must stop: the last kFlipMaxConsecutiveTimeouts flips all timed out.
+std::string flip_health(const FlipMachine& m);
 
 } // namespace pl

@@ -121,3 +121,27 @@ TEST(KmsFlip, ModesetWhilePendingIsRefused) {
     EXPECT_FALSE(out.error.empty());
     EXPECT_EQ(m.pending, B);
 }
+
+TEST(KmsFlip, RepeatedTimeoutsAreUnhealthyOneIsNot) {
+    FlipMachine m;
+    pl::flip_modeset_done(m, A, 0);
+    int64_t t = 0;
+    pl::FlipBuffer next = B;
+    for (int i = 0; i < pl::kFlipMaxConsecutiveTimeouts; ++i) {
+        EXPECT_TRUE(pl::flip_health(m).empty()) << i;
+        pl::flip_queued(m, next, 0, t);
+        t += 600'000'000;
+        pl::flip_check_timeout(m, t, 500'000'000);
+        next = next == B ? C : B;
+    }
+    EXPECT_NE(pl::flip_health(m).find("stopped completing"), std::string::npos);
+    // A real event in between resets the count.
+    FlipMachine ok;
+    pl::flip_modeset_done(ok, A, 0);
+    pl::flip_queued(ok, B, 0, 0);
+    pl::flip_check_timeout(ok, 600'000'000, 500'000'000);
+    pl::flip_queued(ok, C, 0, 700'000'000);
+    pl::flip_completed(ok, 710'000'000);
+    EXPECT_EQ(ok.consecutive_timeouts, 0);
+    EXPECT_TRUE(pl::flip_health(ok).empty());
+}
