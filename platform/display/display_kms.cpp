@@ -183,6 +183,10 @@ bool KmsDisplay::present(std::string* error) {
         }
         FlipOutcome outcome = flip_modeset_done(flip_, token(bo), now);
         release(outcome);
+        if (!outcome.error.empty()) {
+            *error = "kms: " + outcome.error;
+            return false;
+        }
         needs_modeset_ = false;
         return true;
     }

@@ -207,6 +207,7 @@ void kms_output_set_mode(KmsOutput* out, const drmModeModeInfo& mode) {
 }
 
 bool kms_output_modeset(KmsOutput* out, uint32_t fb_id, uint32_t width, uint32_t height, std::string* error) {
+    out->screen_touched = true;
     if (out->atomic) {
         if (out->mode_changed || out->mode_blob == 0) {
             if (out->mode_blob) drmModeDestroyPropertyBlob(out->fd, out->mode_blob);
@@ -253,7 +254,7 @@ int kms_output_queue_flip(KmsOutput* out, uint32_t fb_id, void* user_data) {
 }
 
 void kms_output_close(KmsOutput* out) {
-    if (out->fd >= 0 && out->saved_crtc) {
+    if (out->fd >= 0 && out->saved_crtc && out->screen_touched) {
         const drmModeCrtc* s = out->saved_crtc;
         // The legacy call works with the atomic cap set too, and restores fbcon's framebuffer.
         if (s->mode_valid && s->buffer_id)

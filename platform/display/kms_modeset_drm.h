@@ -23,6 +23,7 @@ struct KmsOutput {
     drmModeModeInfo mode{};     // the mode driven now
     uint32_t mode_blob = 0;     // atomic MODE_ID blob of `mode`, 0 until the first commit
     bool mode_changed = true;   // the next commit must be a full modeset
+    bool screen_touched = false; // a modeset happened: kms_output_close restores the saved CRTC
     struct {
         uint32_t crtc_id = 0;
     } connector_prop;
