@@ -71,6 +71,7 @@ raw() {
     echo "make_brick_room.sh: povray failed for $name" >&2; exit 1; }
 }
 sunopt="Declare=SunAz=$sun_az Declare=SunEl=$sun_el"
+[ $tiny = 1 ] && sunopt="$sunopt Declare=HillRes=64"
 tool="$py $src/brick_room_tool.py"
 geom="--room-min=$room_min --room-max=$room_max --window=$window --sun=$sun_az,$sun_el"
 
@@ -90,9 +91,12 @@ if [ $big = 1 ]; then
   pov room_cyl_8k 8192 3912 $aa $sunopt Declare=CamType=0 Declare=CamU=$cam_u
 fi
 
+pairs=""
 for name in room_cyl room_equirect reference_sun_cyl $( [ $big = 1 ] && echo room_cyl_8k ); do
-  $tool jpeg "$tmp/$name.png" "$out/$name.jpg" --quality 90
+  pairs="$pairs $tmp/$name.png $out/$name.jpg"
 done
+# shellcheck disable=SC2086  # $pairs is a word list (mktemp paths have no spaces)
+$tool jpeg --quality 90 $pairs
 # shellcheck disable=SC2086
 $tool mask $geom --extent=$top,$bottom --lit "$tmp/mask_lit.ppm" --unlit "$tmp/mask_unlit.ppm" \
   --output "$out/reference_sun_mask.png"
@@ -120,8 +124,6 @@ $tool scene $geom --projection equirectangular --image room_equirect.jpg \
   --comment "Same room, window and sun as scene.toml; POV-Ray spherical camera, angle 360 180." \
   --comment "Rendered by scripts/make_brick_room.sh, lit only from inside (the player adds the sun)."
 
-for f in room_cyl.jpg:"${cyl_w}x${cyl_h}" room_equirect.jpg:"${sph_w}x${sph_h}" \
-         reference_sun_cyl.jpg:"${cyl_w}x${cyl_h}" reference_sun_mask.png:"${ref_w}x${ref_h}"; do
-  $tool check-size "$out/${f%%:*}" "${f#*:}"
-done
+$tool check-size "$out/room_cyl.jpg:${cyl_w}x${cyl_h}" "$out/room_equirect.jpg:${sph_w}x${sph_h}" \
+  "$out/reference_sun_cyl.jpg:${cyl_w}x${cyl_h}" "$out/reference_sun_mask.png:${ref_w}x${ref_h}"
 echo "make_brick_room.sh: done"

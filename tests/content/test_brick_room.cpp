@@ -85,6 +85,8 @@ struct SceneCase {
     const char* projection;
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.file; }
+
 class SceneFile : public ::testing::TestWithParam<SceneCase> {
 protected:
     void SetUp() override {

@@ -11,7 +11,8 @@
 //   CamU      cylinder: length of `up`; rows cover y/sqrt(x^2+z^2) from +CamU/2 to -CamU/2
 //   Sun       0 = lit from inside only (default), 1 = add the sun (a parallel light) as well
 //   SunAz, SunEl  the sun in the PRODUCT frame (degrees), as in the scene file's [light];
-//                 also the direction the window's reveal is cut along (see Window below)
+//                 also the direction the window's reveal is cut along (see WindowHole below)
+//   HillRes   samples per side of the hills' height field (400; lower is a faster parse)
 #version 3.7;
 
 #ifndef (CamType) #declare CamType = 0; #end
@@ -19,6 +20,7 @@
 #ifndef (Sun)     #declare Sun = 0;     #end
 #ifndef (SunAz)   #declare SunAz = -170; #end
 #ifndef (SunEl)   #declare SunEl = 20;   #end
+#ifndef (HillRes) #declare HillRes = 400; #end  // height field samples per side (the script's --tiny lowers it)
 
 global_settings { assumed_gamma 1.0 max_trace_level 6 ambient_light rgb 1 }
 
@@ -110,7 +112,7 @@ light_group {
   light_source { <-0.45, 0.45, -1> * 1e5 rgb <1.00, 0.97, 0.90> * 1.1 parallel point_at <0, 0, 0> }
   plane { y, Y0 - 6 texture { GrassTexture } no_shadow }        // the ground, one storey and a bit below
   height_field {                                      // rolling hills far off, flat near the house
-    function 400, 400 {
+    function HillRes, HillRes {
       F_hills(x, y, 0)
       * min(1, max(0, (sqrt((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5)) - 0.10) / 0.20))
     }

@@ -118,8 +118,10 @@ def read_ppm16(path):
 
 
 def cmd_jpeg(a):
-    im = Image.open(a.input).convert("RGB")
-    im.save(a.output, quality=a.quality, optimize=True)
+    if len(a.files) % 2:
+        fail("jpeg: give INPUT OUTPUT pairs")
+    for src, dst in zip(a.files[0::2], a.files[1::2]):
+        Image.open(src).convert("RGB").save(dst, quality=a.quality, optimize=True)
 
 
 def room_args(a):
@@ -156,9 +158,11 @@ def cmd_mask(a):
 
 
 def cmd_check_size(a):
-    w, h = Image.open(a.image).size
-    if (w, h) != size(a.size):
-        fail(f"{a.image}: is {w}x{h}, expected {a.size}")
+    for item in a.items:
+        image, _, expected = item.rpartition(":")
+        w, h = Image.open(image).size
+        if (w, h) != size(expected):
+            fail(f"{image}: is {w}x{h}, expected {expected}")
 
 
 def fmt(v):
@@ -196,8 +200,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
 
-    p = sub.add_parser("jpeg", help="convert a PNG to JPEG")
-    p.add_argument("input"); p.add_argument("output")
+    p = sub.add_parser("jpeg", help="convert PNGs to JPEGs")
+    p.add_argument("files", nargs="+", metavar="INPUT OUTPUT")
     p.add_argument("--quality", type=int, default=90)
     p.set_defaults(fn=cmd_jpeg)
 
@@ -217,8 +221,8 @@ def main():
     p.add_argument("--min-iou", type=float, default=0.999)
     p.set_defaults(fn=cmd_mask)
 
-    p = sub.add_parser("check-size", help="fail unless IMAGE is WxH")
-    p.add_argument("image"); p.add_argument("size")
+    p = sub.add_parser("check-size", help="fail unless every IMAGE is WxH")
+    p.add_argument("items", nargs="+", metavar="IMAGE:WxH")
     p.set_defaults(fn=cmd_check_size)
 
     p = sub.add_parser("scene", help="write a scene TOML file")
