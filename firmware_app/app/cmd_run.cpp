@@ -1,0 +1,95 @@
+// cmd_run.cpp: `panolight run`: the kiosk player. Reads the config file, applies command-line
+// overrides and hands over to run_player() (app/run_loop.cpp).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include "app/command.h"
+#include "app/config.h"
+#include "app/log.h"
+#include "app/run_loop.h"
+#include "render/renderer.h" // parse_size
+
+namespace pl {
+namespace {
+
+struct RunArgs {
+    std::string config_path, scene, display, input, size, clock = "real", trace, method = "quads";
+    std::string headless_out;
+    std::vector<std::string> screenshots;
+    bool demo = false, fullscreen = false, stop_when_done = false;
+    int64_t frames = -1;
+    double duration = -1.0, fov = 70.0, pitch = 0.0, yaw = 0.0;
+};
+
+int run_command(const RunArgs& a) {
+    RunOptions o;
+    std::vector<std::string> errors, warnings;
+    std::string cfg = a.config_path;
+    if (cfg.empty() && std::filesystem::exists(kDefaultConfigPath)) cfg = kDefaultConfigPath;
+    if (!cfg.empty()) {
+        if (!load_config(cfg, &o.config, &errors, &warnings)) {
+            for (const std::string& e : errors) PL_ERROR("%s", e.c_str());
+            return exit_failure;
+        }
+        for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
+    }
+    Config& c = o.config;
+    if (!a.scene.empty()) c.scene = a.scene;
+    if (!a.display.empty()) c.display.backend = a.display;
+    if (!a.input.empty()) c.input.spec = a.input;
+    if (!a.size.empty() && !parse_size(a.size, &c.display.width, &c.display.height)) {
+        PL_ERROR("--size '%s': expected WxH", a.size.c_str());
+        return exit_usage;
+    }
+    if (a.fullscreen) c.display.fullscreen = true;
+    if (a.demo) c.control.start_in_demo = true;
+    if (!c.log.trace.empty()) o.trace_path = c.log.trace;
+    if (!a.trace.empty()) o.trace_path = a.trace;
+    o.clock = a.clock;
+    o.frames = a.frames;
+    o.duration_s = a.duration;
+    o.method = a.method;
+    o.fov_deg = a.fov;
+    o.pitch_deg = a.pitch;
+    o.yaw_deg = a.yaw;
+    o.headless_out = a.headless_out;
+    o.stop_when_script_done = a.stop_when_done;
+    for (const std::string& s : a.screenshots) {
+        size_t colon = s.find(':');
+        char* end = nullptr;
+        long long f = colon == std::string::npos ? -1 : std::strtoll(s.c_str(), &end, 10);
+        if (colon == std::string::npos || end != s.c_str() + colon || f < 0 || colon + 1 >= s.size()) {
+            PL_ERROR("--screenshot '%s': expected FRAME:FILE.png", s.c_str());
+            return exit_usage;
+        }
+        o.screenshots.push_back({f, s.substr(colon + 1)});
+    }
+    return run_player(o);
+}
+
+CommandRun setup_run(CLI::App& sub) {
+    auto a = std::make_shared<RunArgs>();
+    sub.add_option("--config", a->config_path, "Config file (default /etc/panolight/panolight.toml if present)");
+    sub.add_option("--scene", a->scene, "Scene file (default: the bundled brick room)");
+    sub.add_option("--display", a->display, "auto|kms|x11|headless")->check(CLI::IsMember({"auto", "kms", "x11", "headless"}));
+    sub.add_option("--input", a->input, "auto|none|keyboard|mock:FILE|gpio:...|hid:...|evdev:...");
+    sub.add_flag("--demo", a->demo, "Start in demo mode");
+    sub.add_option("--size", a->size, "WxH of the headless framebuffer or the window");
+    sub.add_flag("--fullscreen", a->fullscreen, "X11: fullscreen window");
+    sub.add_option("--clock", a->clock, "real | fixed:HZ (every frame advances 1/HZ s)");
+    sub.add_option("--frames", a->frames, "Stop after N frames");
+    sub.add_option("--duration", a->duration, "Stop after this many seconds of run-clock time");
+    sub.add_option("--screenshot", a->screenshots, "FRAME:FILE.png, repeatable");
+    sub.add_option("--trace", a->trace, "Write one JSON line per frame to FILE");
+    sub.add_option("--method", a->method, "Highlight method: quads|paper|exact")->check(CLI::IsMember({"quads", "paper", "exact"}));
+    sub.add_option("--fov", a->fov, "Vertical field of view, degrees")->check(CLI::Range(5.0, 150.0));
+    sub.add_option("--pitch", a->pitch, "Camera pitch, degrees")->check(CLI::Range(-89.0, 89.0));
+    sub.add_option("--yaw", a->yaw, "Camera yaw (added to the demo pan), degrees");
+    sub.add_option("--headless-out", a->headless_out, "Headless display: write a frame a second into DIR");
+    sub.add_flag("--stop-when-script-done", a->stop_when_done, "Mock input: stop 1 s after the script's last line");
+    return [a]() { return run_command(*a); };
+}
+
+} // namespace
+} // namespace pl
+
+PL_COMMAND("run", "Run the kiosk player", pl::setup_run);

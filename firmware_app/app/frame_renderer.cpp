@@ -1,0 +1,45 @@
+// frame_renderer.cpp: the run loop's four renderer calls over pl_render's PanoramaRenderer.
+#include "app/frame_renderer.h"
+#include <chrono>
+#include "render/renderer.h"
+
+namespace pl {
+
+struct FrameRenderer {
+    PanoramaRenderer renderer;
+};
+
+void FrameRendererDeleter::operator()(FrameRenderer* r) const { delete r; }
+
+FrameRendererPtr frame_renderer_create(const Scene& scene, Method method, std::string* error) {
+    FrameRendererPtr r(new FrameRenderer);
+    RendererOptions opts;
+    opts.lightmap.method = method;
+    if (!r->renderer.init(opts, error) || !r->renderer.load_scene(scene, error)) return nullptr;
+    return r;
+}
+
+double frame_renderer_set_light(FrameRenderer* r, const Light& light) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string error;
+    r->renderer.set_light(light, &error); // a failed light map keeps the last good one
+    const auto t1 = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::micro>(t1 - t0).count();
+}
+
+bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double yaw_deg, double pitch_deg,
+                         double fov_deg, std::string* error) {
+    Camera cam;
+    cam.yaw_deg = yaw_deg;
+    cam.pitch_deg = pitch_deg;
+    cam.vfov_deg = fov_deg;
+    return r->renderer.draw(fbo, w, h, cam, error);
+}
+
+bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error) {
+    std::vector<unsigned char> rgba;
+    if (!read_framebuffer_rgba(display, &rgba, error)) return false;
+    return save_png(path, display.width(), display.height(), 4, rgba.data(), error);
+}
+
+} // namespace pl

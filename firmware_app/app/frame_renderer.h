@@ -1,0 +1,27 @@
+// frame_renderer.h: what the run loop needs from the renderer, in four calls. It wraps pl_render
+// (panorama textures, light-map pass, view pass) and the geometry's compute_highlight, so the
+// loop knows neither GL nor geometry details.
+#pragma once
+#include <memory>
+#include <string>
+#include "scene/scene.h"
+#include "display/display.h"
+#include "geometry/highlight.h"
+
+namespace pl {
+
+struct FrameRenderer;
+struct FrameRendererDeleter { void operator()(FrameRenderer* r) const; };
+using FrameRendererPtr = std::unique_ptr<FrameRenderer, FrameRendererDeleter>;
+
+// Needs a current GLES context. Loads the scene's panorama (tiles it if needed).
+FrameRendererPtr frame_renderer_create(const Scene& scene, Method method, std::string* error);
+// Recomputes the highlight and redraws the light map. Returns the CPU microseconds spent.
+double frame_renderer_set_light(FrameRenderer* r, const Light& light);
+// Draws the view into framebuffer `fbo` of size w x h.
+bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double yaw_deg,
+                         double pitch_deg, double fov_deg, std::string* error);
+// Reads the display's framebuffer back and writes a PNG (row 0 at the top).
+bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error);
+
+} // namespace pl

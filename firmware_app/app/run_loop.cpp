@@ -1,0 +1,350 @@
+// run_loop.cpp: the kiosk's main loop (`panolight run`). Single-threaded and event driven:
+// every wait is one poll() on the input fds, the display fd and a signalfd, with a timeout from
+// the next deadline (frame time on the real clock, input timers). Nothing else blocks.
+#include "app/run_loop.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "app/frame_renderer.h"
+#include "app/log.h"
+#include "app/trace.h"
+#include "control/controller.h"
+#include "display/display.h"
+#include "input/input.h"
+#include "scene/scene.h"
+#ifdef PANOLIGHT_HAVE_SYSTEMD
+#include <systemd/sd-daemon.h>
+#endif
+
+namespace pl {
+
+bool parse_clock(const std::string& s, double* fixed_hz, std::string* error) {
+    if (s == "real") {
+        *fixed_hz = 0.0;
+        return true;
+    }
+    if (s.rfind("fixed:", 0) == 0) {
+        char* end = nullptr;
+        double hz = std::strtod(s.c_str() + 6, &end);
+        if (end && *end == '\0' && std::isfinite(hz) && hz >= 1.0 && hz <= 1000.0) {
+            *fixed_hz = hz;
+            return true;
+        }
+    }
+    *error = "--clock '" + s + "': expected 'real' or 'fixed:HZ' with HZ in [1, 1000]";
+    return false;
+}
+
+namespace {
+
+// The systemd notification socket; all no-ops without systemd or outside a service.
+void notify(const char* state) {
+#ifdef PANOLIGHT_HAVE_SYSTEMD
+    sd_notify(0, state);
+#else
+    (void)state;
+#endif
+}
+
+// SIGTERM/SIGINT stop the loop, SIGHUP reloads the scene; read through a signalfd so the
+// loop's poll() sees them and no handler runs at an awkward moment.
+int open_signal_fd() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGHUP);
+    if (sigprocmask(SIG_BLOCK, &set, nullptr) != 0) return -1;
+    return signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
+}
+
+struct Inputs {
+    std::vector<std::unique_ptr<InputBackend>> backends;
+    bool finished() const {
+        if (backends.empty()) return false;
+        for (const auto& b : backends)
+            if (!b->finished()) return false;
+        return true;
+    }
+};
+
+// "auto": the keyboard when a window is there; otherwise no input (the demo runs by itself).
+bool open_inputs(const std::string& spec, const Display& display, int64_t origin_ns,
+                 int long_press_ms, Inputs* out, std::string* error) {
+    if (spec == "none" || (spec == "auto" && std::string(display.name()) != "x11")) return true;
+    InputOptions opts;
+    opts.time_origin_ns = origin_ns;
+    opts.long_press_ms = long_press_ms;
+    std::unique_ptr<InputBackend> b = open_input(spec == "auto" ? "keyboard" : spec, opts, error);
+    if (!b) return false;
+    out->backends.push_back(std::move(b));
+    return true;
+}
+
+bool load_scene_for_run(const Config& config, Scene* scene) {
+    std::string error;
+    std::string path = config.scene;
+    if (path.empty())
+        path = std::filesystem::exists(PANOLIGHT_INSTALLED_SCENE) ? PANOLIGHT_INSTALLED_SCENE : PANOLIGHT_SOURCE_SCENE;
+    if (!load_scene(path, scene, &error)) {
+        PL_ERROR("%s", error.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int run_player(const RunOptions& o) {
+    double fixed_hz = 0.0;
+    std::string error;
+    if (!parse_clock(o.clock, &fixed_hz, &error)) {
+        PL_ERROR("%s", error.c_str());
+        return 2;
+    }
+    Scene scene;
+    if (!load_scene_for_run(o.config, &scene)) return 1;
+    Method method = Method::quads;
+    if (!parse_method(o.method, &method)) {
+        PL_ERROR("--method '%s': expected paper, quads or exact", o.method.c_str());
+        return 2;
+    }
+
+    DisplayOptions dopt;
+    dopt.backend = o.config.display.backend;
+    dopt.width = o.config.display.width;
+    dopt.height = o.config.display.height;
+    dopt.fullscreen = o.config.display.fullscreen;
+    dopt.drm_device = o.config.display.drm_device;
+    dopt.drm_connector = o.config.display.drm_connector;
+    dopt.mode = o.config.display.drm_mode;
+    const int64_t start_real_ns = monotonic_now_ns();
+    std::unique_ptr<Display> display = open_display(dopt, &error);
+    if (!display) {
+        PL_ERROR("display: %s", error.c_str());
+        return 1;
+    }
+    PL_INFO("display %s %dx%d", display->name(), display->width(), display->height());
+
+    FrameRendererPtr renderer = frame_renderer_create(scene, method, &error);
+    if (!renderer) {
+        PL_ERROR("%s", error.c_str());
+        return 1;
+    }
+
+    // The run clock: CLOCK_MONOTONIC, or simulated time advancing 1/HZ per frame. Input events
+    // carry run-clock time: the mock's script time 0 is the run clock's start.
+    const int64_t clock_origin_ns = start_real_ns;
+    int64_t sim_ns = clock_origin_ns;
+    auto run_now = [&]() { return fixed_hz > 0 ? sim_ns : monotonic_now_ns(); };
+
+    Inputs inputs;
+    if (!open_inputs(o.config.input.spec, *display, clock_origin_ns, o.config.input.long_press_ms, &inputs,
+                     &error)) {
+        PL_ERROR("input: %s", error.c_str());
+        return 1;
+    }
+    for (const auto& b : inputs.backends) PL_INFO("input %s", b->name());
+
+    Controller controller(o.config.control, scene.light, run_now());
+    if (o.config.control.start_in_demo) controller.enter_demo(run_now());
+
+    TraceWriter trace;
+    if (!o.trace_path.empty() && !trace_open(&trace, o.trace_path, &error)) {
+        PL_ERROR("%s", error.c_str());
+        return 1;
+    }
+    if (!o.headless_out.empty() && std::string(display->name()) == "headless") {
+        std::error_code ec;
+        std::filesystem::create_directories(o.headless_out, ec);
+        PL_INFO("headless display: writing a frame a second to %s/", o.headless_out.c_str());
+    }
+
+    const int sig_fd = open_signal_fd();
+    const int64_t frame_interval_ns = fixed_hz > 0 ? static_cast<int64_t>(1e9 / fixed_hz)
+                                                   : static_cast<int64_t>(1e9 / 60.0);
+    const int64_t headless_every = std::max<int64_t>(1, fixed_hz > 0 ? std::llround(fixed_hz) : 60);
+    std::vector<InputEvent> events, pending;
+    int64_t frame = 0;
+    int64_t next_frame_real_ns = start_real_ns;
+    bool stop = false, first_present = true;
+    int64_t script_done_at = -1;
+    int exit_code = 0;
+
+    while (!stop) {
+        // 1. Wait: until the next frame is due (real clock and a ready display), or an fd fires.
+        std::vector<pollfd> fds;
+        if (sig_fd >= 0) fds.push_back({sig_fd, POLLIN, 0});
+        if (display->fd() >= 0) fds.push_back({display->fd(), POLLIN, 0});
+        for (const auto& b : inputs.backends)
+            if (b->fd() >= 0) fds.push_back({b->fd(), POLLIN, 0});
+        int timeout_ms = 0;
+        if (fixed_hz <= 0) {
+            int64_t wake = next_frame_real_ns;
+            for (const auto& b : inputs.backends) {
+                int64_t d = b->next_deadline_ns();
+                if (d >= 0) wake = std::min(wake, d);
+            }
+            int64_t wait_ns = wake - monotonic_now_ns();
+            timeout_ms = wait_ns > 0 ? static_cast<int>((wait_ns + 999999) / 1000000) : 0;
+            if (!display->ready_for_frame()) timeout_ms = std::max(timeout_ms, 100);
+        }
+        int n = poll(fds.data(), fds.size(), timeout_ms);
+        if (n < 0 && errno != EINTR) {
+            PL_ERROR("poll: %s", strerror(errno));
+            exit_code = 1;
+            break;
+        }
+        if (sig_fd >= 0 && !fds.empty() && (fds[0].revents & POLLIN)) {
+            signalfd_siginfo si;
+            while (read(sig_fd, &si, sizeof si) == static_cast<ssize_t>(sizeof si)) {
+                if (si.ssi_signo == SIGHUP) {
+                    // Reload: keep showing the last good content when the new one is bad.
+                    Scene fresh;
+                    FrameRendererPtr fresh_renderer;
+                    if (load_scene_for_run(o.config, &fresh) &&
+                        (fresh_renderer = frame_renderer_create(fresh, method, &error))) {
+                        scene = fresh;
+                        renderer = std::move(fresh_renderer);
+                        frame_renderer_set_light(renderer.get(), controller.output().light);
+                        PL_INFO("reloaded %s", scene.path.c_str());
+                    } else {
+                        if (!error.empty()) PL_ERROR("%s", error.c_str());
+                        PL_WARN("reload failed: keeping the last good content");
+                    }
+                } else {
+                    PL_INFO("signal %d: stopping", static_cast<int>(si.ssi_signo));
+                    stop = true;
+                }
+            }
+        }
+        display->dispatch();
+        if (display->close_requested()) break;
+
+        // 2. Input: every backend's pending events, in time order.
+        const int64_t now = run_now();
+        events.clear();
+        std::vector<KeyEvent> keys = display->take_key_events();
+        for (auto& b : inputs.backends) {
+            if (!keys.empty()) b->feed_keys(keys);
+            b->dispatch(now, &events);
+        }
+        std::stable_sort(events.begin(), events.end(),
+                         [](const InputEvent& a, const InputEvent& b) { return a.t_ns < b.t_ns; });
+
+        // On the real clock a frame is drawn when it is due and the display can take one;
+        // events that arrive between frames wait for it (they are kept in `pending`).
+        pending.insert(pending.end(), events.begin(), events.end());
+        if (fixed_hz <= 0 && (monotonic_now_ns() < next_frame_real_ns || !display->ready_for_frame()))
+            continue;
+        if (stop) break;
+
+        const int64_t frame_start_real = monotonic_now_ns();
+        // 3. Controller.
+        const ControlOutput& out = controller.update(pending, now);
+        const int consumed = static_cast<int>(pending.size());
+        const int64_t oldest_ns = pending.empty() ? 0 : pending.front().t_ns;
+        pending.clear();
+
+        // 4. Highlight, only when the light moved.
+        double recompute_us = 0.0;
+        if (out.light_changed || frame == 0) recompute_us = frame_renderer_set_light(renderer.get(), out.light);
+
+        // 5. Render.
+        const double yaw = o.yaw_deg + out.view_yaw_deg;
+        if (!frame_renderer_draw(renderer.get(), display->framebuffer(), display->width(), display->height(), yaw,
+                                 o.pitch_deg, o.fov_deg, &error)) {
+            PL_ERROR("render: %s", error.c_str());
+            exit_code = 1;
+            break;
+        }
+        for (const ScreenshotRequest& s : o.screenshots) {
+            if (s.frame != frame) continue;
+            if (!frame_renderer_screenshot(*display, s.path, &error))
+                PL_ERROR("screenshot: %s", error.c_str()); // a full disk must not stop the player
+        }
+        if (!o.headless_out.empty() && std::string(display->name()) == "headless" && frame % headless_every == 0) {
+            char name[64];
+            snprintf(name, sizeof name, "/frame_%06lld.png", static_cast<long long>(frame));
+            if (!frame_renderer_screenshot(*display, o.headless_out + name, &error))
+                PL_ERROR("frame: %s", error.c_str());
+        }
+        const double render_ms = static_cast<double>(monotonic_now_ns() - frame_start_real) / 1e6;
+
+        // 6. Present. The watchdog is fed only after a frame was actually presented.
+        if (!display->present(&error)) {
+            PL_ERROR("present: %s", error.c_str());
+            exit_code = 1;
+            break;
+        }
+        const int64_t present_real = monotonic_now_ns();
+        if (first_present) {
+            PL_INFO("first frame presented %.1f ms after start",
+                    static_cast<double>(present_real - start_real_ns) / 1e6);
+            notify("READY=1");
+            first_present = false;
+        }
+        notify("WATCHDOG=1");
+
+        // Latency: from the oldest consumed event to the present, on the run clock. On the fixed
+        // clock the simulated wait until this frame plus the real time spent rendering it.
+        double latency_ms = -1.0;
+        if (consumed > 0) {
+            if (fixed_hz > 0)
+                latency_ms = static_cast<double>(now - oldest_ns) / 1e6 +
+                             static_cast<double>(present_real - frame_start_real) / 1e6;
+            else
+                latency_ms = static_cast<double>(present_real - oldest_ns) / 1e6;
+        }
+        TraceRecord rec;
+        rec.frame = frame;
+        rec.t = static_cast<double>(now - clock_origin_ns) / 1e9;
+        rec.mode = control_mode_name(out.mode);
+        rec.sun_azimuth_deg = out.light.azimuth_deg;
+        rec.sun_elevation_deg = out.light.elevation_deg;
+        rec.detents = out.detents;
+        rec.events = consumed;
+        rec.recompute_us = recompute_us;
+        rec.render_ms = render_ms;
+        rec.latency_ms = latency_ms;
+        rec.view_yaw_deg = yaw;
+        rec.input_connected = out.device_present;
+        trace_write(&trace, rec);
+
+        ++frame;
+        sim_ns += frame_interval_ns;
+        next_frame_real_ns += frame_interval_ns;
+        if (fixed_hz <= 0 && next_frame_real_ns < monotonic_now_ns()) next_frame_real_ns = monotonic_now_ns();
+        if (o.frames >= 0 && frame >= o.frames) break;
+        if (o.duration_s >= 0 && static_cast<double>(run_now() - clock_origin_ns) / 1e9 >= o.duration_s) break;
+        if (o.stop_when_script_done && inputs.finished()) {
+            if (script_done_at < 0) script_done_at = run_now();
+            if (run_now() - script_done_at >= 1000000000LL) break;
+        }
+    }
+    notify("STOPPING=1");
+    for (const auto& b : inputs.backends) {
+        InputHealth h = b->health();
+        PL_INFO("input %s health: invalid_transitions=%llu bounces_rejected=%llu lost_events=%llu "
+                "reconnects=%llu reports_rejected=%llu",
+                b->name(), static_cast<unsigned long long>(h.invalid_transitions),
+                static_cast<unsigned long long>(h.bounces_rejected), static_cast<unsigned long long>(h.lost_events),
+                static_cast<unsigned long long>(h.reconnects), static_cast<unsigned long long>(h.reports_rejected));
+    }
+    PL_INFO("ran %lld frames", static_cast<long long>(frame));
+    trace_close(&trace);
+    if (sig_fd >= 0) close(sig_fd);
+    return exit_code;
+}
+
+} // namespace pl

@@ -1,0 +1,36 @@
+// run_loop.h: `panolight run`, the kiosk's main loop. One thread: poll() on the input backends'
+// fds and the display's fd, then controller -> highlight (only when the light moved) -> render ->
+// present -> trace. See docs/architecture.md ("One frame of panolight run").
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+#include "app/config.h"
+
+namespace pl {
+
+struct ScreenshotRequest {
+    int64_t frame = 0;
+    std::string path;
+};
+
+struct RunOptions {
+    Config config;                 // the config file with command-line overrides applied
+    std::string clock = "real";    // "real" | "fixed:HZ" (every frame advances 1/HZ s)
+    int64_t frames = -1;           // stop after this many frames (-1: no limit)
+    double duration_s = -1.0;      // stop after this much run-clock time (-1: no limit)
+    std::vector<ScreenshotRequest> screenshots;
+    std::string headless_out;      // headless display: write a frame a second here (demo script)
+    std::string trace_path;
+    std::string method = "quads";  // highlight method: quads | paper | exact
+    double pitch_deg = 0.0, fov_deg = 70.0, yaw_deg = 0.0; // the camera (yaw adds to the demo pan)
+    bool stop_when_script_done = false; // mock input: stop one second after the script's end
+};
+
+// Parses "fixed:60" / "real". False with a message otherwise.
+bool parse_clock(const std::string& s, double* fixed_hz, std::string* error);
+
+// Runs until a stop condition, SIGTERM/SIGINT, or a fatal error. Returns the exit code.
+int run_player(const RunOptions& options);
+
+} // namespace pl
