@@ -10,9 +10,12 @@
 
 namespace pl {
 
+enum class GpioBias { as_is, pull_up, pull_down, disable };
+
 struct GpioConfig {
     std::string chip;      // "/dev/gpiochip0" (a path) or a chip label such as "pinctrl-bcm2711"
     std::string a, b, sw;  // line names or decimal offsets; sw empty: no button
+    GpioBias bias = GpioBias::as_is; // bias=pull-up|pull-down|disable: the SoC's own resistors
     EncoderConfig encoder;
 };
 

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 
 #include <gpiod.h>
 
@@ -73,6 +74,12 @@ public:
                 gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_INPUT);
                 gpiod_line_settings_set_edge_detection(s, GPIOD_LINE_EDGE_BOTH);
                 gpiod_line_settings_set_event_clock(s, GPIOD_LINE_CLOCK_MONOTONIC);
+                switch (c.bias) {
+                case GpioBias::pull_up: gpiod_line_settings_set_bias(s, GPIOD_LINE_BIAS_PULL_UP); break;
+                case GpioBias::pull_down: gpiod_line_settings_set_bias(s, GPIOD_LINE_BIAS_PULL_DOWN); break;
+                case GpioBias::disable: gpiod_line_settings_set_bias(s, GPIOD_LINE_BIAS_DISABLED); break;
+                case GpioBias::as_is: break;
+                }
             }
             // The kernel debounces the button (in hardware where the chip can, else in
             // software); A and B stay raw because the quadrature table handles their bounce.
@@ -206,8 +213,15 @@ public:
             lines_[k] = find_line(*names[k], error);
             if (!lines_[k]) return fail();
         }
+        int flags = 0;
+        switch (c.bias) {
+        case GpioBias::pull_up: flags = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP; break;
+        case GpioBias::pull_down: flags = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN; break;
+        case GpioBias::disable: flags = GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE; break;
+        case GpioBias::as_is: break;
+        }
         for (int k = 0; k < count_; ++k) {
-            if (gpiod_line_request_both_edges_events(lines_[k], consumer.c_str()) != 0) {
+            if (gpiod_line_request_both_edges_events_flags(lines_[k], consumer.c_str(), flags) != 0) {
                 *error = "gpio: cannot request line '" + *names[k] + "' for edge events: " + std::strerror(errno);
                 return fail();
             }
@@ -241,6 +255,12 @@ public:
     bool read(std::vector<LineEdge>* out, uint64_t* lost) {
         (void)lost; // the v1 uAPI has no sequence numbers: overflow shows as invalid transitions
         gpiod_line_event events[16];
+        // Kernels before 5.7 stamp v1 events with CLOCK_REALTIME: map those onto the monotonic
+        // clock (a stamp more than an hour ahead of CLOCK_MONOTONIC cannot be monotonic).
+        const int64_t mono = monotonic_now_ns();
+        timespec rt{};
+        clock_gettime(CLOCK_REALTIME, &rt);
+        const int64_t realtime_offset = int64_t(rt.tv_sec) * 1'000'000'000 + rt.tv_nsec - mono;
         for (int k = 0; k < count_; ++k) {
             for (;;) {
                 const int n = gpiod_line_event_read_fd_multiple(fds_[k], events, 16);
@@ -254,6 +274,7 @@ public:
                     e.level = events[i].event_type == GPIOD_LINE_EVENT_RISING_EDGE ? 1 : 0;
                     // Linux >= 5.7 stamps v1 line events with CLOCK_MONOTONIC.
                     e.t_ns = int64_t(events[i].ts.tv_sec) * 1'000'000'000 + events[i].ts.tv_nsec;
+                    if (e.t_ns > mono + 3'600'000'000'000) e.t_ns -= realtime_offset;
                     out->push_back(e);
                 }
                 if (n < 16) break;

@@ -61,6 +61,7 @@ public:
 // Opens a backend from a spec string (docs/input.md):
 //   gpio:chip=LABEL_OR_PATH,a=NAME_OR_OFFSET,b=NAME_OR_OFFSET[,sw=NAME_OR_OFFSET]
 //        [,steps=4|2|1][,rest=00|11][,debounce_us=N][,sw_active=low|high][,reverse=1]
+//        [,bias=pull-up|pull-down|disable|as-is]
 //   hid:vid=0xVVVV,pid=0xPPPP | hid:usage=radial|consumer|shuttle | hid:path=/dev/hidrawN
 //        (keys combine; [,per_detent=N])
 //   evdev:/dev/input/eventN | evdev:name=SUBSTRING

@@ -152,9 +152,18 @@ bool parse_gpio_config(const InputSpec& spec, const InputOptions& options, GpioC
         else if (key == "a") out->a = value;
         else if (key == "b") out->b = value;
         else if (key == "sw") out->sw = value;
-        else {
+        else if (key == "bias") {
+            if (value == "pull-up") out->bias = GpioBias::pull_up;
+            else if (value == "pull-down") out->bias = GpioBias::pull_down;
+            else if (value == "disable") out->bias = GpioBias::disable;
+            else if (value == "as-is") out->bias = GpioBias::as_is;
+            else {
+                *error = "gpio spec: key 'bias': '" + value + "' must be pull-up, pull-down, disable or as-is";
+                return false;
+            }
+        } else {
             *error = "gpio spec: unknown key '" + key +
-                     "' (chip, a, b, sw, steps, rest, debounce_us, sw_active, reverse)";
+                     "' (chip, a, b, sw, steps, rest, debounce_us, sw_active, reverse, bias)";
             return false;
         }
     }

@@ -217,6 +217,30 @@ TEST(Mock, EvdevLines) {
     EXPECT_EQ(ev[2].detents, -1);
 }
 
+TEST(Mock, TheExampleInDocsMockFormat) {
+    // Keep in step with the example at the end of docs/mock-format.md.
+    auto b = open_script("doc_example.txt",
+                         "# a visitor: three detents, a bouncing half turn back, a press, a pulled cable\n"
+                         "device encoder steps=4 rest=11 debounce_us=2000\n"
+                         "0.50 turn 3\n"
+                         "1.000 gpio B 0     # counter-clockwise from 11: B first\n"
+                         "1.0002 gpio B 1    # bounce\n"
+                         "1.0004 gpio B 0\n"
+                         "1.010 gpio A 0\n"
+                         "1.020 gpio B 1\n"
+                         "1.030 gpio A 1     # back at 11: one detent counter-clockwise\n"
+                         "2.00 press\n"
+                         "2.30 release\n"
+                         "3.0 unplug\n"
+                         "4.0 plug\n"
+                         "4.5 turn -2\n");
+    ASSERT_TRUE(b);
+    const auto ev = run_all(b.get(), 5 * kSec);
+    std::string kinds;
+    for (const auto& e : ev) kinds += std::string(input_event_name(e.type)) + (e.type == InputEventType::rotate ? std::to_string(e.detents) : "") + " ";
+    EXPECT_EQ(kinds, "rotate3 rotate-1 press release lost connected rotate-2 ");
+}
+
 TEST(MockScript, ErrorsNameTheLine) {
     struct Case {
         const char* text;

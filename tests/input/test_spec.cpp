@@ -40,6 +40,10 @@ TEST(InputSpec, Gpio) {
     EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,colour=red"), InputOptions{}, &c, &e));
     EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos);
     EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,debounce_us=-1"), InputOptions{}, &c, &e));
+    ASSERT_TRUE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,bias=pull-up"), InputOptions{}, &c, &e)) << e;
+    EXPECT_EQ(c.bias, GpioBias::pull_up);
+    EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,bias=strong"), InputOptions{}, &c, &e));
+    EXPECT_EQ(e, "gpio spec: key 'bias': 'strong' must be pull-up, pull-down, disable or as-is");
 }
 
 TEST(InputSpec, Hid) {
