@@ -186,6 +186,30 @@ TEST(Demo, ReturningToDemoIsSmooth) {
     EXPECT_NE(yaw, 0.0);
 }
 
+// In time_of_day the visitor's clock continues from the demo's clock, and the idle demo starts
+// from the visitor's clock: the time axis hands over both ways without a jump.
+TEST(Demo, TimeOfDayHandsTheClockOverBothWays) {
+    SimClock clk;
+    ControlSettings s;
+    s.start_axis = KnobAxis::time_of_day;
+    s.start_in_demo = true;
+    s.start_clock_min = 9 * 60;
+    s.idle_timeout_s = 3.0;
+    Controller c(s, sun_at(0.0, 20.0), clk.ns());
+    for (int f = 0; f < 120; ++f) step(c, clk);
+    const double demo_clock = c.output().clock_min;
+    EXPECT_GT(demo_clock, 9 * 60 + 10.0); // the demo clock ran
+    const Light before = c.output().light;
+    const ControlOutput& o = step(c, clk, {turn(1, 0)});
+    EXPECT_EQ(o.mode, ControlMode::interactive);
+    EXPECT_NEAR(o.clock_min, demo_clock + s.minutes_per_detent, 1.0); // + one frame of demo time
+    EXPECT_LT(sun_angle_deg(before, o.light), 0.6); // an ordinary detent's first frame
+    const double visitor_clock = o.clock_min;
+    while (c.output().mode == ControlMode::interactive) step(c, clk);
+    EXPECT_NEAR(c.output().clock_min, visitor_clock, 1.0);
+    EXPECT_EQ(c.output().axis, KnobAxis::time_of_day);
+}
+
 TEST(Demo, ZeroTimeoutNeverEntersDemo) {
     SimClock clk;
     ControlSettings s;
