@@ -5,7 +5,7 @@
 // Writes OUT/peer.csv (metric,pannellum,panolight,ratio), OUT/peer.json (every run, every
 // detail) and prints a table. Started by run.sh, which installs what it needs; see docs/peer.md.
 import { chromium } from 'playwright-core';
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync, spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -15,8 +15,11 @@ import { fileURLToPath } from 'node:url';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const CHROMIUM = '/usr/bin/chromium';
 const SIZE = { width: 1920, height: 1080 };
-const HFOV_DEG = 90;          // the same horizontal field of view on both sides
-const YAW_DEG_PER_S = 30;     // the view turns this fast on both sides
+// The same view on both sides: panolight's camera takes a vertical fov (render/camera.h),
+// Pannellum a horizontal one; at 16:9 a 70 degree vertical fov is 102.4 degrees across.
+const VFOV_DEG = 70;
+const HFOV_DEG = 2 * Math.atan(Math.tan(VFOV_DEG * Math.PI / 360) * SIZE.width / SIZE.height) * 180 / Math.PI;
+const YAW_DEG_PER_S = 30;     // the view turns this fast on both sides (panolight: [demo] pan_deg_per_s)
 const CLK_TCK = Number(execFileSync('getconf', ['CLK_TCK']).toString().trim()) || 100;
 
 function die(message) {
@@ -177,7 +180,7 @@ async function measurePannellum(args, port, runIndex) {
     const page = context.pages()[0] || await context.newPage();
     const consoleErrors = [];
     page.on('pageerror', (e) => consoleErrors.push(String(e)));
-    await page.goto(`http://127.0.0.1:${port}/?hfov=${HFOV_DEG}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
+    await page.goto(`http://127.0.0.1:${port}/?hfov=${HFOV_DEG.toFixed(3)}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
     await page.waitForFunction(() => window.peer && (window.peer.first_frame_at || window.peer.error),
       null, { timeout: 60000, polling: 10 });
     const peer = await page.evaluate(() => window.peer);
@@ -237,13 +240,24 @@ async function measurePanolight(args, runIndex) {
   const bin = args.panolight;
   if (!bin || !fs.existsSync(bin)) throw new Error(`no panolight executable at '${bin}'`);
   const commands = panolightCommands(bin);
-  if (!commands.includes('run')) throw new Error(`${bin} has no 'run' subcommand yet (it has: ${commands.join(' ') || 'none'})`);
+  if (!commands.includes('run')) {
+    if (commands.includes('render')) return measurePanolightRender(args, runIndex);
+    throw new Error(`${bin} has neither 'run' nor 'render' (it has: ${commands.join(' ') || 'none'})`);
+  }
   const trace = path.join(args.out, `panolight-trace-${runIndex}.jsonl`);
   fs.rmSync(trace, { force: true });
-  // One second more than the window, so the window starting at the first frame ends inside the run.
-  const duration = args.window + 1;
-  const argv = ['run', '--display', 'headless', '--size', `${SIZE.width}x${SIZE.height}`, '--scene', args.scene,
-    '--demo', '--clock', 'real', '--duration', String(duration), '--trace', trace];
+  // A config of our own: the demo pans as fast as the Pannellum page turns, and nothing comes
+  // from /etc/panolight/panolight.toml.
+  const config = path.join(args.out, 'panolight.toml');
+  fs.writeFileSync(config, `# Written by scripts/peer/peer.mjs: the demo pans as fast as the Pannellum page turns.\n` +
+    `[demo]\nstart = true\npan_deg_per_s = ${YAW_DEG_PER_S}.0\n`);
+  // --duration counts from the display's opening, start-up included, so it cannot end a window
+  // that starts at the first frame: the driver stops the player with SIGTERM (its clean stop,
+  // exit 0) after the window; --duration is only a backstop.
+  const duration = args.window + 120;
+  const common = ['--config', config, '--display', 'headless', '--size', `${SIZE.width}x${SIZE.height}`,
+    '--scene', args.scene, '--demo', '--clock', 'real', '--fov', String(VFOV_DEG)];
+  const argv = ['run', ...common, '--duration', String(duration), '--trace', trace];
   const log = fs.openSync(path.join(args.out, `panolight-${runIndex}.log`), 'w');
   const launchAt = epochMs();
   const child = spawn(bin, argv, { stdio: ['ignore', log, log] });
@@ -272,8 +286,9 @@ async function measurePanolight(args, runIndex) {
     result.pss_mb = Math.max(start.pss_mb, end.pss_mb, ...samples.map((s) => s.pss_mb));
     result.processes = end.count;
     result.window_s = (end.at - start.at) / 1000;
-    const e = await Promise.race([exited, sleep(30000).then(() => null)]);
-    if (!e) throw new Error('panolight did not exit after its --duration');
+    child.kill('SIGTERM');
+    const e = await Promise.race([exited, sleep(10000).then(() => null)]);
+    if (!e) throw new Error('panolight did not stop within 10 s of SIGTERM');
     if (e.code !== 0) throw new Error(`panolight exited with ${e.code ?? e.signal}; see ${args.out}/panolight-${runIndex}.log`);
     const lines = fs.readFileSync(trace, 'utf8').trim().split('\n').map((l) => JSON.parse(l));
     const renderMs = lines.map((l) => l.render_ms).filter((v) => typeof v === 'number').sort((a, b) => a - b);
@@ -286,15 +301,46 @@ async function measurePanolight(args, runIndex) {
     await exited;
     fs.closeSync(log);
   }
-  result.gl = { renderer: glRendererFromLog(path.join(args.out, `panolight-${runIndex}.log`)) };
+  const m = /first frame presented ([0-9.]+) ms after start/.exec(fs.readFileSync(path.join(args.out, `panolight-${runIndex}.log`), 'utf8'));
+  if (m) result.first_present_logged_s = Number(m[1]) / 1000; // from the display's opening, not the exec
+  if (runIndex === 0) result.gl = { renderer: panolightGlRenderer(bin, common) };
   return result;
 }
 
-// panolight logs the GL renderer at start (for example "GL_RENDERER llvmpipe (LLVM 15.0.6, 256 bits)").
-function glRendererFromLog(file) {
+// STAND-IN until `panolight run` exists: one `panolight render` of the same view, launch to exit
+// (open the display, load the panorama, light map, one view, read back, write a PNG). Its
+// "first frame" is an upper bound of run's; PSS and CPU cover the whole short life; no fps.
+async function measurePanolightRender(args, runIndex) {
+  const png = path.join(args.out, 'panolight-render.png');
+  const argv = ['render', '--scene', args.scene, '--view', `0,0,${VFOV_DEG}`, '--size', `${SIZE.width}x${SIZE.height}`,
+    '--display', 'headless', '--out', png];
+  const launchAt = epochMs();
+  const child = spawn(args.panolight, argv, { stdio: ['ignore', 'pipe', 'pipe'] });
+  let text = '';
+  child.stdout.on('data', (d) => { text += d; });
+  child.stderr.on('data', (d) => { text += d; });
+  const exited = new Promise((resolve) => child.on('close', (code, signal) => resolve({ code, signal })));
+  const first = sampleTree(child.pid, true);
+  const samples = await sampleUntil(exited, child.pid, true, 10);
+  const e = await exited;
+  const wall = (epochMs() - launchAt) / 1000;
+  fs.writeFileSync(path.join(args.out, `panolight-${runIndex}.log`), text);
+  if (e.code !== 0) throw new Error(`panolight render exited with ${e.code ?? e.signal}: ${text.trim().split('\n').pop()}`);
+  const last = samples.length ? samples[samples.length - 1] : first;
+  return { side: 'panolight', run: runIndex, stand_in: true, command: `panolight ${argv.join(' ')}`,
+    first_frame_s: wall, fps: NaN, cpu_cores: coresBetween(first, last), window_s: (last.at - first.at) / 1000,
+    pss_mb: Math.max(first.pss_mb, ...samples.map((x) => x.pss_mb)), processes: last.count,
+    gl: { renderer: 'see the run command, once it exists' } };
+}
+
+// The GL renderer: panolight logs "BACKEND: GL_VERSION, GL_RENDERER" at debug level, so one
+// more frame with -v, apart from the measured runs (whose logging stays at info).
+function panolightGlRenderer(bin, common) {
   try {
-    const m = /(?:GL_RENDERER|renderer)[:= ]+\s*([^\n]+)/i.exec(fs.readFileSync(file, 'utf8'));
-    return m ? m[1].trim() : 'unknown (not in the log)';
+    const r = spawnSync(bin, ['-v', 'run', ...common, '--frames', '1'], { timeout: 30000 });
+    const text = String(r.stdout) + String(r.stderr);
+    const m = /: (OpenGL ES [^,\n]+), ([^\n]+)/.exec(text);
+    return m ? `${m[2].trim()} (${m[1].trim()})` : 'unknown (not in the -v log)';
   } catch {
     return 'unknown';
   }
@@ -333,6 +379,7 @@ function writeResults(args, pann, pano, panoError, setup) {
   }
   rows.push(['gl_renderer', pann[0]?.gl?.renderer ?? 'NA', pano[0]?.gl?.renderer ?? 'NA', '']);
   rows.push(['runs', String(pann.length), String(pano.length), '']);
+  rows.push(['command', 'chromium+pannellum', pano[0]?.stand_in ? 'STAND-IN: panolight render (one frame, no fps)' : 'panolight run', '']);
   fs.writeFileSync(path.join(args.out, 'peer.csv'), rows.map((r) => r.map(csvField).join(',')).join('\n') + '\n');
   fs.writeFileSync(path.join(args.out, 'peer.json'), JSON.stringify({ setup, pannellum: pann, panolight: pano,
     panolight_error: panoError }, null, 2) + '\n');
@@ -340,12 +387,13 @@ function writeResults(args, pann, pano, panoError, setup) {
   const w = [30, 12, 12, 8];
   const line = (cells) => cells.map((c, i) => (i === 0 ? c.padEnd(w[i]) : c.padStart(w[i]))).join('  ');
   console.log(`\npeer: ${args.quick ? 'QUICK (timings not meaningful) ' : ''}median of ${args.runs} run(s), ` +
-    `${SIZE.width}x${SIZE.height}, ${args.window} s turning at ${YAW_DEG_PER_S} deg/s, hfov ${HFOV_DEG}`);
+    `${SIZE.width}x${SIZE.height}, ${args.window} s turning at ${YAW_DEG_PER_S} deg/s, vertical fov ${VFOV_DEG} (hfov ${HFOV_DEG.toFixed(1)})`);
   console.log(line(['metric', 'Pannellum', 'panolight', 'ratio']));
   for (const r of table) console.log(line(r));
   console.log(`Pannellum GL: ${pann[0]?.gl?.renderer ?? 'NA'}`);
   console.log(`panolight GL: ${pano[0]?.gl?.renderer ?? 'NA'}`);
   if (panoError) console.log(`panolight: NOT MEASURED: ${panoError}`);
+  if (pano[0]?.stand_in) console.log(`panolight: STAND-IN (no 'run' yet): ${pano[0].command}`);
   console.log(`ratio: how many times better panolight is (> 1: panolight better)`);
   console.log(`wrote ${path.join(args.out, 'peer.csv')} and peer.json`);
 }
@@ -359,7 +407,9 @@ function checkCsv(file) {
     if (i < 0) return `${file}: no row '${m.key}'`;
     const cells = lines[i].split(',');
     if (cells.length !== 4) return `${file}:${i + 1}: ${cells.length} fields, want 4`;
-    for (const c of cells.slice(1)) {
+    const standIn = lines.some((l) => l.startsWith('command,') && l.includes('STAND-IN'));
+    for (const [j, c] of cells.slice(1).entries()) {
+      if (standIn && m.key === 'fps' && j > 0 && c === 'NA') continue;
       const v = Number(c);
       if (!(Number.isFinite(v) && v > 0)) return `${file}:${i + 1}: '${c}' is not a positive number`;
     }
@@ -373,7 +423,7 @@ async function main() {
   if (!args.image || !fs.existsSync(args.image)) die(`no panorama image '${args.image}'`);
   if (!fs.existsSync(CHROMIUM)) die(`${CHROMIUM} not found (apt-get install chromium)`);
   const chromiumVersion = execFileSync(CHROMIUM, ['--version']).toString().trim();
-  const setup = { image: args.image, scene: args.scene, size: SIZE, hfov_deg: HFOV_DEG, yaw_deg_per_s: YAW_DEG_PER_S,
+  const setup = { image: args.image, scene: args.scene, size: SIZE, vfov_deg: VFOV_DEG, hfov_deg: HFOV_DEG, yaw_deg_per_s: YAW_DEG_PER_S,
     window_s: args.window, runs: args.runs, quick: args.quick, chromium: chromiumVersion,
     pannellum: JSON.parse(fs.readFileSync(path.join(here, 'node_modules', 'pannellum', 'package.json'))).version,
     playwright_core: JSON.parse(fs.readFileSync(path.join(here, 'node_modules', 'playwright-core', 'package.json'))).version,

@@ -8,7 +8,7 @@
 #                            [--runs N] [--window SECONDS]
 #   --quick      about 1 s per side; checks only that the CSV is produced and well formed (CI)
 #   --image      an equirectangular panorama; a scene file for it is written into OUT
-#   default image: content/brick_room (its scene.toml), else the truth case floor_sph
+#   default image: content/brick_room/scene_equirect.toml's, else the truth case floor_sph
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -97,15 +97,17 @@ if [ -n "$image" ]; then
   image=$(cd "$(dirname "$image")" && pwd)/$(basename "$image")
   write_scene "$image"
 else
-  room="$repo/content/brick_room/scene.toml"
-  if [ -f "$room" ] && [ "$(toml_string "$room" projection)" = equirectangular ]; then
+  # The bundled room's equirectangular scene (scene.toml itself is the cylindrical one).
+  for room in "$repo/content/brick_room/scene_equirect.toml" "$repo/content/brick_room/scene.toml"; do
+    [ -f "$room" ] && [ "$(toml_string "$room" projection)" = equirectangular ] || continue
     img=$(toml_string "$room" image)
     case "$img" in
       /*) image="$img" ;;
       *) if [ -f "$(dirname "$room")/$img" ]; then image="$(dirname "$room")/$img"; else image="$repo/$img"; fi ;;
     esac
     scene="$room"
-  fi
+    break
+  done
   if [ -z "$image" ] || [ ! -f "$image" ]; then
     image=/work/shared/truth/floor_sph/unlit.jpg
     [ -f "$image" ] || image="$repo/../shared/truth/floor_sph/unlit.jpg"
