@@ -82,7 +82,8 @@ public:
                 abs_x.minimum = libevdev_get_abs_minimum(dev, ABS_X);
                 abs_x.maximum = libevdev_get_abs_maximum(dev, ABS_X);
             }
-            translator_ = EvdevTranslator(long_ns(), abs_x);
+            const bool shuttle = name && std::strstr(name, "Contour Design Shuttle") != nullptr;
+            translator_ = EvdevTranslator(long_ns(), abs_x, shuttle);
             fd_ = fd;
             dev_ = dev;
             path_ = path;

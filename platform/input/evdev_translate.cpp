@@ -8,6 +8,7 @@ namespace pl {
 namespace {
 // Keys that act as the knob's button; one bit each.
 int press_bit(uint16_t code) {
+    if (code > BTN_0 && code <= BTN_9) return 64; // the Shuttle's other buttons
     switch (code) {
     case BTN_0: return 1;
     case BTN_LEFT: return 2;
@@ -23,6 +24,13 @@ int press_bit(uint16_t code) {
 void EvdevTranslator::feed(uint16_t type, uint16_t code, int32_t value, int64_t t_ns, std::vector<InputEvent>* out) {
     switch (type) {
     case EV_REL:
+        if (jog_counter_) {
+            if (code != REL_DIAL) return;
+            jog_pending_ = value & 0xFF;
+            jog_changed_ = true;
+            frame_has_data_ = true;
+            return;
+        }
         if (code == REL_DIAL) rel_dial_ += value;
         else if (code == REL_WHEEL) rel_wheel_ += value;
         else if (code == REL_X) rel_x_ += value;
@@ -58,7 +66,7 @@ void EvdevTranslator::feed(uint16_t type, uint16_t code, int32_t value, int64_t 
         // button state comes back through libevdev's sync replay.
         ++lost_;
         rel_dial_ = rel_wheel_ = rel_x_ = keys_ = 0;
-        abs_changed_ = false;
+        abs_changed_ = jog_changed_ = false;
         frame_has_data_ = false;
         return;
     }
@@ -80,6 +88,16 @@ void EvdevTranslator::feed(uint16_t type, uint16_t code, int32_t value, int64_t 
         have_abs_ = true;
         abs_last_ = abs_pending_;
     }
+    if (jog_changed_) {
+        if (have_jog_) {
+            int d = (jog_pending_ - jog_last_) & 0xFF;
+            if (d >= 128) d -= 256; // the short way round the wrap
+            detents += d;
+        }
+        have_jog_ = true;
+        jog_last_ = jog_pending_;
+        jog_changed_ = false;
+    }
     detents += keys_;
     if (detents != 0) out->push_back({InputEventType::rotate, detents, t_ns});
     tracker_.poll(t_ns, out);
@@ -93,6 +111,8 @@ void EvdevTranslator::lose(int64_t t, std::vector<InputEvent>* out) {
     tracker_.lose(t, out);
     buttons_down_ = 0;
     have_abs_ = false;
+    have_jog_ = false;
+    jog_changed_ = false;
     rel_dial_ = rel_wheel_ = rel_x_ = keys_ = 0;
     abs_changed_ = false;
     frame_has_data_ = false;

@@ -19,8 +19,11 @@ struct EvdevAxisRange {
 
 class EvdevTranslator {
 public:
-    explicit EvdevTranslator(int64_t long_press_ns = 800'000'000, EvdevAxisRange abs_x = {})
-        : tracker_(long_press_ns), abs_x_(abs_x) {}
+    // jog_counter: the device is a Contour Shuttle (kernel name "Contour Design Shuttle..."),
+    // whose REL_DIAL carries the jog's position counter (0..255, wrapping), not a movement, and
+    // whose REL_WHEEL is the spring-loaded shuttle ring's position (not used to turn).
+    explicit EvdevTranslator(int64_t long_press_ns = 800'000'000, EvdevAxisRange abs_x = {}, bool jog_counter = false)
+        : tracker_(long_press_ns), abs_x_(abs_x), jog_counter_(jog_counter) {}
     // One event; rotation and button state are applied at SYN_REPORT (the frame's time).
     // SYN_DROPPED discards the partial frame and counts a lost event; what libevdev replays
     // after it (LIBEVDEV_READ_FLAG_SYNC) is fed here like any other frame.
@@ -36,6 +39,11 @@ public:
 private:
     ButtonTracker tracker_;
     EvdevAxisRange abs_x_;
+    bool jog_counter_ = false;
+    bool have_jog_ = false;
+    int jog_last_ = 0;
+    bool jog_changed_ = false;
+    int jog_pending_ = 0;
     int rel_dial_ = 0, rel_wheel_ = 0, rel_x_ = 0;
     int keys_ = 0;            // VOLUMEUP/DOWN presses in this frame (signed)
     bool have_abs_ = false;   // a baseline for ABS_X exists

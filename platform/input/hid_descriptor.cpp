@@ -269,6 +269,15 @@ bool HidKnobDecoder::configure(const HidReportLayout& layout, HidKnobKind kind, 
         has_dec = has_dec || field_may_assert(f, kVolumeDown);
     }
     if (dial_ < 0) dial_ = any_dial;
+    if (kind == HidKnobKind::shuttle && dial_ < 0 && !layout.inputs.empty()) {
+        // The descriptor does not name the jog (e.g. vendor-defined usages): fall back to the
+        // ShuttleXpress's documented 5-byte report.
+        HidReportLayout documented;
+        const std::vector<uint8_t> d = builtin_hid_descriptor(HidKnobKind::shuttle);
+        std::string ignored;
+        if (!parse_hid_descriptor(d.data(), d.size(), &documented, &ignored)) return false;
+        return configure(documented, kind, per_detent, error);
+    }
     if (kind == HidKnobKind::automatic) {
         if (dial_ >= 0) kind = HidKnobKind::radial;
         else if (has_inc || has_dec) kind = HidKnobKind::consumer;

@@ -103,6 +103,22 @@ TEST(Evdev, LongPressAndLoss) {
     EXPECT_FALSE(tr.pressed());
 }
 
+TEST(Evdev, ShuttleJogCounterThroughTheKernel) {
+    // hid-input passes the ShuttleXpress jog byte on as REL_DIAL values 0..255.
+    EvdevTranslator tr(800'000'000, {}, true);
+    std::vector<InputEvent> ev;
+    feed(&tr, {{EV_REL, REL_DIAL, 254}}, 1, &ev); // baseline
+    feed(&tr, {{EV_REL, REL_DIAL, 255}, {EV_REL, REL_WHEEL, 3}}, 2, &ev);
+    feed(&tr, {{EV_REL, REL_DIAL, 1}}, 3, &ev);
+    feed(&tr, {{EV_REL, REL_DIAL, 250}}, 4, &ev);
+    feed(&tr, {{EV_KEY, BTN_5, 1}}, 5, &ev);
+    ASSERT_EQ(ev.size(), 4u);
+    EXPECT_EQ(ev[0].detents, 1);
+    EXPECT_EQ(ev[1].detents, 2);
+    EXPECT_EQ(ev[2].detents, -7);
+    EXPECT_EQ(ev[3].type, InputEventType::press);
+}
+
 TEST(Evdev, UnrelatedEventsAndEmptyFrames) {
     EvdevTranslator tr;
     std::vector<InputEvent> ev;

@@ -77,7 +77,7 @@ TEST(HidKnob, SurfaceDialTurnsAndPresses) {
     ASSERT_TRUE(report(0, 60));
     EXPECT_EQ(sum_rotation(ev), 1);  // 12 degrees: one, 2 degrees kept
     ASSERT_TRUE(report(0, -320));
-    EXPECT_EQ(sum_rotation(ev), -2); // -30 degrees from +2: -28 -> two back (net -2 after +1)
+    EXPECT_EQ(sum_rotation(ev), -2); // -32 degrees from the 2 kept: -30 -> three back (sum 1 - 3)
     ASSERT_TRUE(report(1, 0));
     EXPECT_TRUE(dec.pressed());
     ASSERT_TRUE(report(0, 0));
@@ -193,6 +193,19 @@ TEST(HidKnob, ShuttleJogWrapsAndButtonsPress) {
     ev.clear();
     ASSERT_TRUE(send(0, 100, 0, 0));
     EXPECT_EQ(sum_rotation(ev), 0);
+}
+
+TEST(HidKnob, ShuttleWithAVendorDescriptorUsesTheDocumentedLayout) {
+    // Five vendor-defined bytes: nothing names the jog, so the documented layout is used.
+    const auto d = hex("06 00 ff 09 01 a1 01 15 00 26 ff 00 75 08 95 05 09 01 81 02 c0");
+    HidKnobDecoder dec;
+    std::string e;
+    ASSERT_TRUE(dec.configure(parse(d), HidKnobKind::shuttle, 0, &e)) << e;
+    std::vector<InputEvent> ev;
+    const std::vector<uint8_t> r1 = {0, 10, 0, 0, 0}, r2 = {0, 13, 0, 0, 0};
+    ASSERT_TRUE(dec.decode(r1.data(), r1.size(), 0, &ev));
+    ASSERT_TRUE(dec.decode(r2.data(), r2.size(), 0, &ev));
+    EXPECT_EQ(sum_rotation(ev), 3);
 }
 
 TEST(HidDescriptor, Errors) {
