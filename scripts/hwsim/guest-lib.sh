@@ -45,3 +45,57 @@ hwsim_wait_line_used() { # LABEL NAME SECONDS: wait until gpioinfo shows NAME as
   done
   hwsim_fail "line $name of $label not requested by anyone within $3 s"
 }
+
+# hwsim_write_config FILE: a panolight.toml that pins what the trace checks assume (2 degrees a
+# detent starting on the azimuth axis, no demo mode), whatever the defaults become.
+hwsim_write_config() {
+  cat > "$1" <<'TOML'
+# written by scripts/hwsim/guest-lib.sh for the hwsim lane
+[knob]
+mode = "azimuth"
+degrees_per_detent = 2.0
+long_press_cycles = true
+[demo]
+idle_timeout_s = 0
+TOML
+}
+
+# hwsim_trace_detents TRACE: the detents of the trace's last complete line ("" if none yet)
+hwsim_trace_detents() {
+  [ -s "$1" ] || return 0
+  tail -n 2 "$1" | grep '}$' | tail -n 1 | sed -n 's/.*"detents":\(-\{0,1\}[0-9]*\).*/\1/p'
+}
+
+# hwsim_app_alive: fails at once (with the log's tail) when the player started in the background
+# as HWSIM_APP_PID (log HWSIM_APP_LOG) has exited, instead of waiting out a timeout.
+hwsim_app_alive() {
+  [ -z "${HWSIM_APP_PID:-}" ] && return 0
+  kill -0 "$HWSIM_APP_PID" 2>/dev/null && return 0
+  local status=0
+  wait "$HWSIM_APP_PID" || status=$?
+  [ -n "${HWSIM_APP_LOG:-}" ] && tail -n 20 "$HWSIM_APP_LOG" >&2
+  hwsim_fail "panolight run exited early (status $status)"
+}
+
+# hwsim_wait_trace_detents TRACE N SECONDS: until the trace's detents reach N
+hwsim_wait_trace_detents() {
+  local deadline=$(( $(date +%s) + $3 )) got=
+  while [ "$(date +%s)" -le "$deadline" ]; do
+    hwsim_app_alive
+    got=$(hwsim_trace_detents "$1")
+    [ "$got" = "$2" ] && return 0
+    sleep 0.1
+  done
+  hwsim_fail "trace $1: detents ${got:-none} after $3 s, expected $2"
+}
+
+# hwsim_wait_trace_frames TRACE SECONDS: until the player has written its first frame
+hwsim_wait_trace_frames() {
+  local deadline=$(( $(date +%s) + $2 ))
+  while [ "$(date +%s)" -le "$deadline" ]; do
+    hwsim_app_alive
+    [ -n "$(hwsim_trace_detents "$1")" ] && return 0
+    sleep 0.2
+  done
+  hwsim_fail "trace $1: no frame within $2 s of starting panolight run"
+}

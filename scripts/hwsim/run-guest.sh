@@ -64,7 +64,7 @@ rm -f "$work/exit-status" "$work/console.log"
 } > "$work/job.sh"
 
 qemu=(qemu-system-x86_64
-  -machine pc,accel=tcg -cpu max -smp 1 -m 512M
+  -machine pc,accel=tcg -cpu max -smp 1 -m 1G
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
   -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work"

@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""check_trace.py: asserts on a `panolight run --trace` file (JSON lines, docs/trace.md) for the
+hwsim lane (docs/hwsim.md). Prints one line per finding; exits 1 on the first failed check.
+
+  check_trace.py TRACE --plateaus 0,10:az,3:az,27:az,-3:az,2:el [--min-plateau-s 0.3]
+                 [--deg-per-detent 2] [--el-limits -5,85] [--disconnects N]
+                 [--max-disconnect-s S]
+
+Checks:
+- every line is JSON with the contract keys; frames count up by one; t never goes back;
+- the `detents` plateaus (values held for at least --min-plateau-s of trace time) are exactly the
+  given sequence: every detent counted, in the right direction, nothing invented or lost;
+- between two plateaus `detents` moves monotonically (bounce decoded, no overshoot);
+- axis: at the end of plateau i+1 the named axis (az or el) moved by the detents difference
+  times --deg-per-detent (elevation clamped to --el-limits) and the other axis did not move:
+  a press that switches the axis shows here;
+- hot-plug: the number of stretches with input_connected false equals --disconnects, and none
+  lasts longer than --max-disconnect-s.
+"""
+import argparse
+import json
+import sys
+
+KEYS = ("frame", "t", "mode", "sun_azimuth_deg", "sun_elevation_deg", "detents", "events",
+        "recompute_us", "render_ms", "latency_ms")
+
+
+def fail(message):
+    print(f"check_trace: FAIL: {message}")
+    sys.exit(1)
+
+
+def load(path):
+    records = []
+    with open(path, encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            line = line.strip()
+            if not line:
+                continue
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError as e:
+                fail(f"{path}:{number}: not JSON ({e})")
+            missing = [k for k in KEYS if k not in r]
+            if missing:
+                fail(f"{path}:{number}: missing keys {missing}")
+            if records:
+                if r["frame"] != records[-1]["frame"] + 1:
+                    fail(f"{path}:{number}: frame {r['frame']} after {records[-1]['frame']}")
+                if r["t"] < records[-1]["t"]:
+                    fail(f"{path}:{number}: t went back ({r['t']} < {records[-1]['t']})")
+            records.append(r)
+    if not records:
+        fail(f"{path}: empty trace")
+    return records
+
+
+def plateaus(records, min_s):
+    """[(value, first_index, last_index)] for runs of equal detents lasting >= min_s."""
+    runs = []
+    start = 0
+    for i in range(1, len(records) + 1):
+        if i == len(records) or records[i]["detents"] != records[start]["detents"]:
+            runs.append((records[start]["detents"], start, i - 1))
+            start = i
+    # The last run counts even if short only when the trace ends on it after min_s.
+    return [r for r in runs if records[r[2]]["t"] - records[r[1]]["t"] >= min_s]
+
+
+def angle_diff(a, b):
+    return (a - b + 180.0) % 360.0 - 180.0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("trace")
+    ap.add_argument("--plateaus", required=True)
+    ap.add_argument("--min-plateau-s", type=float, default=0.3)
+    ap.add_argument("--deg-per-detent", type=float, default=2.0)
+    ap.add_argument("--el-limits", default="-5,85")
+    ap.add_argument("--disconnects", type=int, default=0)
+    ap.add_argument("--max-disconnect-s", type=float, default=1.0)
+    ap.add_argument("--tolerance-deg", type=float, default=0.1)
+    args = ap.parse_args()
+
+    records = load(args.trace)
+    want = []
+    for i, item in enumerate(args.plateaus.split(",")):
+        value, _, axis = item.partition(":")
+        if i > 0 and axis not in ("az", "el"):
+            fail(f"--plateaus item '{item}': needs :az or :el")
+        want.append((int(value), axis))
+    el_min, el_max = (float(x) for x in args.el_limits.split(","))
+
+    got = plateaus(records, args.min_plateau_s)
+    got_values = [p[0] for p in got]
+    if got_values != [w[0] for w in want]:
+        fail(f"detents plateaus {got_values}, expected {[w[0] for w in want]}")
+    print(f"check_trace: ok: detents plateaus {got_values} over {len(records)} frames "
+          f"({records[-1]['t'] - records[0]['t']:.1f} s)")
+
+    for (v0, _, end0), (v1, start1, end1), (_, axis) in zip(got, got[1:], want[1:]):
+        path = [r["detents"] for r in records[end0:start1 + 1]]
+        step = 1 if v1 > v0 else -1
+        if any((b - a) * step < 0 for a, b in zip(path, path[1:])):
+            fail(f"detents {v0} -> {v1} not monotonic: {path}")
+        a0, e0 = records[end0]["sun_azimuth_deg"], records[end0]["sun_elevation_deg"]
+        a1, e1 = records[end1]["sun_azimuth_deg"], records[end1]["sun_elevation_deg"]
+        delta = (v1 - v0) * args.deg_per_detent
+        if axis == "az":
+            want_a, want_e = a0 + delta, e0
+        else:
+            want_a, want_e = a0, min(max(e0 + delta, el_min), el_max)
+        if abs(angle_diff(a1, want_a)) > args.tolerance_deg or abs(e1 - want_e) > args.tolerance_deg:
+            fail(f"detents {v0} -> {v1} ({axis}): sun went from az {a0:.2f} el {e0:.2f} to az "
+                 f"{a1:.2f} el {e1:.2f}, expected az {want_a:.2f} el {want_e:.2f}")
+        print(f"check_trace: ok: {v0} -> {v1} moved {axis}: az {a0:.2f} -> {a1:.2f}, "
+              f"el {e0:.2f} -> {e1:.2f}")
+
+    stretches = []
+    lost_at = None
+    for r in records:
+        connected = r.get("input_connected", True)
+        if not connected and lost_at is None:
+            lost_at = r["t"]
+        elif connected and lost_at is not None:
+            stretches.append(r["t"] - lost_at)
+            lost_at = None
+    if lost_at is not None:
+        fail(f"the input was still disconnected at the end of the trace (since t={lost_at:.2f})")
+    if len(stretches) != args.disconnects:
+        fail(f"{len(stretches)} disconnected stretches, expected {args.disconnects}")
+    if stretches and max(stretches) > args.max_disconnect_s:
+        fail(f"a disconnect lasted {max(stretches):.2f} s (limit {args.max_disconnect_s} s)")
+    if stretches:
+        print(f"check_trace: ok: {len(stretches)} disconnect(s), longest {max(stretches):.2f} s")
+
+    latencies = sorted(r["latency_ms"] for r in records if r["latency_ms"] is not None)
+    render = sorted(r["render_ms"] for r in records if r["render_ms"] is not None)
+    if latencies:
+        print(f"check_trace: latency_ms p50 {latencies[len(latencies) // 2]:.1f} "
+              f"max {latencies[-1]:.1f}; render_ms p50 {render[len(render) // 2]:.1f} "
+              f"(TCG, not a benchmark)")
+    print("check_trace: PASS")
+
+
+if __name__ == "__main__":
+    main()
