@@ -6,6 +6,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/epoll.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -153,6 +154,7 @@ public:
         }
     }
     static constexpr bool needs_merge = false;
+    const std::string& chip_path() const { return chip_path_; }
 
 private:
     bool fail() {
@@ -163,6 +165,7 @@ private:
         if (!name.empty() && name[0] == '/') {
             gpiod_chip* chip = gpiod_chip_open(name.c_str());
             if (!chip) *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+            chip_path_ = name;
             return chip;
         }
         for (const std::string& path : list_gpiochips()) {
@@ -174,7 +177,10 @@ private:
                 num_lines_ = static_cast<unsigned>(gpiod_chip_info_get_num_lines(info));
                 gpiod_chip_info_free(info);
             }
-            if (match) return chip;
+            if (match) {
+                chip_path_ = path;
+                return chip;
+            }
             gpiod_chip_close(chip);
         }
         *error = "gpio: no gpiochip with label '" + name + "'";
@@ -191,6 +197,7 @@ private:
         return true;
     }
     gpiod_chip* chip_ = nullptr;
+    std::string chip_path_;
     gpiod_line_request* request_ = nullptr;
     gpiod_edge_event_buffer* buffer_ = nullptr;
     LineIds ids_;
@@ -283,6 +290,7 @@ public:
         return true;
     }
     static constexpr bool needs_merge = true;
+    const std::string& chip_path() const { return chip_path_; }
 
 private:
     bool fail() {
@@ -293,12 +301,16 @@ private:
         if (!name.empty() && name[0] == '/') {
             gpiod_chip* chip = gpiod_chip_open(name.c_str());
             if (!chip) *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+            chip_path_ = name;
             return chip;
         }
         for (const std::string& path : list_gpiochips()) {
             gpiod_chip* chip = gpiod_chip_open(path.c_str());
             if (!chip) continue;
-            if (name == gpiod_chip_label(chip) || name == gpiod_chip_name(chip)) return chip;
+            if (name == gpiod_chip_label(chip) || name == gpiod_chip_name(chip)) {
+                chip_path_ = path;
+                return chip;
+            }
             gpiod_chip_close(chip);
         }
         *error = "gpio: no gpiochip with label '" + name + "'";
@@ -316,6 +328,7 @@ private:
         return line;
     }
     gpiod_chip* chip_ = nullptr;
+    std::string chip_path_;
     gpiod_line* lines_[3] = {nullptr, nullptr, nullptr};
     int fds_[3] = {-1, -1, -1};
     int count_ = 2;
@@ -334,6 +347,7 @@ public:
     bool start(std::string* error) {
         if (!lines_.open(config_, options_.consumer, epfd_, error)) return false;
         open_ = true;
+        remember_node(monotonic_now_ns());
         encoder_.start(lines_.level(0), lines_.level(1), lines_.level(2), monotonic_now_ns());
         PL_INFO("input: gpio encoder on %s (a=%s b=%s%s%s), %d edges/detent, libgpiod %s", config_.chip.c_str(),
                 config_.a.c_str(), config_.b.c_str(), config_.sw.empty() ? "" : " sw=", config_.sw.c_str(),
@@ -345,6 +359,7 @@ public:
     int64_t next_deadline_ns() const override {
         if (!open_) return retry_at_;
         int64_t d = encoder_.next_deadline();
+        d = d < 0 ? check_at_ : std::min(d, check_at_);
         if (!pending_.empty()) {
             const int64_t m = pending_.back().t_ns + kMergeWindowNs;
             d = d < 0 ? m : std::min(d, m);
@@ -360,6 +375,7 @@ public:
                 return;
             }
             open_ = true;
+            remember_node(now_ns);
             ++reconnects_;
             PL_INFO("input: gpio encoder on %s is back", config_.chip.c_str());
             out->push_back({InputEventType::connected, 0, now_ns});
@@ -370,7 +386,7 @@ public:
         bool hangup = false;
         for (int k = 0; k < n; ++k) hangup = hangup || (evs[k].events & (EPOLLHUP | EPOLLERR));
         const int64_t read_start = monotonic_now_ns();
-        if (!lines_.read(&pending_, &lost_) || hangup) {
+        if (!lines_.read(&pending_, &lost_) || hangup || !node_still_there(now_ns)) {
             lose(now_ns, out);
             return;
         }
@@ -391,6 +407,30 @@ public:
     bool connected() const override { return open_; }
 
 private:
+    // Kernels before 6.7 neither wake nor fail a line fd whose chip went away (a gpio-sim chip
+    // taken down, an unbound driver): the loss is only seen as the chip's /dev node vanishing
+    // or being reused, so that is checked every reopen interval while the device is open.
+    void remember_node(int64_t now_ns) {
+        struct stat st{};
+        node_ok_ = stat(lines_.chip_path().c_str(), &st) == 0;
+        node_dev_ = st.st_rdev;
+        node_ino_ = st.st_ino;
+        check_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+    }
+    bool node_still_there(int64_t now_ns) {
+        if (now_ns < check_at_) return true;
+        check_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+        struct stat st{};
+        if (stat(lines_.chip_path().c_str(), &st) != 0) {
+            errno = ENODEV;
+            return false;
+        }
+        if (node_ok_ && (st.st_rdev != node_dev_ || st.st_ino != node_ino_)) {
+            errno = ENODEV;
+            return false;
+        }
+        return true;
+    }
     void lose(int64_t now_ns, std::vector<InputEvent>* out) {
         PL_WARN("input: gpio encoder on %s lost (%s); retrying every %d ms", config_.chip.c_str(), std::strerror(errno),
                 options_.reopen_interval_ms);
@@ -409,6 +449,10 @@ private:
     std::vector<LineEdge> pending_;
     bool open_ = false;
     int64_t retry_at_ = -1;
+    int64_t check_at_ = 0;
+    bool node_ok_ = false;
+    dev_t node_dev_ = 0;
+    ino_t node_ino_ = 0;
     uint64_t lost_ = 0;
     uint64_t reconnects_ = 0;
 };
