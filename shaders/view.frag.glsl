@@ -27,8 +27,24 @@ void main() {
     float rel = p.x - u_tile_map.x;
     rel -= u_pano_size.x * floor(rel / u_pano_size.x + 0.5);
     vec2 tc = vec2(rel + u_tile_map.y, p.y + u_tile_map.z) * u_tile_inv_size;
-    vec2 gscale = u_pano_size * u_tile_inv_size;
-    vec4 colour = PL_TEXGRAD(u_photo, tc, uvdx * gscale, uvdy * gscale);
+    // Footprint in panorama texels. Near an equirectangular pole a pixel spans many columns but
+    // few rows; an isotropic mip level would average the whole image into a grey dot there, so
+    // the column footprint is capped at 8 times the row footprint (at most 8:1 anisotropy).
+    vec2 gdx = uvdx * u_pano_size, gdy = uvdy * u_pano_size;
+    float ufoot = max(abs(gdx.x), abs(gdy.x));
+    float cap = max(8.0 * max(abs(gdx.y), abs(gdy.y)), 1.0);
+    if (ufoot > cap) {
+        gdx.x *= cap / ufoot;
+        gdy.x *= cap / ufoot;
+    }
+    // Mip level at most 4 (16 texels a pixel): tiles carry 16 texels of border, so levels 0-4
+    // of a tile hold the same texels as an untiled texture's and tiled == untiled everywhere.
+    float foot = max(length(gdx), length(gdy));
+    if (foot > 16.0) {
+        gdx *= 16.0 / foot;
+        gdy *= 16.0 / foot;
+    }
+    vec4 colour = PL_TEXGRAD(u_photo, tc, gdx * u_tile_inv_size, gdy * u_tile_inv_size);
 #ifdef PL_LIGHT
     // The light map has a wrapped border column on each side, so bilinear is seamless too.
     vec2 ltc = vec2((uv.x * u_light_map.x + u_light_map.y) / u_light_map.z, uv.y);

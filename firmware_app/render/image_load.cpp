@@ -4,7 +4,10 @@
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace pl {
 namespace {
@@ -21,6 +24,34 @@ unsigned char encode_srgb(double linear) {
     const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
     return static_cast<unsigned char>(std::lround(s * 255.0));
 }
+
+// libpng and libjpeg print their own complaints to stderr before OIIO turns them into an error
+// we report as one line; silence fd 2 while a file is decoded (loading happens at start-up,
+// before other threads log).
+class QuietStderr {
+public:
+    QuietStderr() {
+        std::fflush(stderr);
+        saved_ = dup(2);
+        const int null_fd = open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (null_fd >= 0) {
+            dup2(null_fd, 2);
+            close(null_fd);
+        }
+    }
+    ~QuietStderr() {
+        if (saved_ >= 0) {
+            std::fflush(stderr);
+            dup2(saved_, 2);
+            close(saved_);
+        }
+    }
+    QuietStderr(const QuietStderr&) = delete;
+    QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+    int saved_ = -1;
+};
 
 } // namespace
 
@@ -46,6 +77,7 @@ bool load_image(const std::string& path, const ImageLoadOptions& options, Image*
         *error = path + ": empty file (0 bytes)";
         return false;
     }
+    QuietStderr quiet;
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         *error = path + ": cannot read image: " + one_line(OIIO::geterror());

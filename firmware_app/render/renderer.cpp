@@ -61,7 +61,8 @@ bool PanoramaRenderer::draw(unsigned fb, int width, int height, const Camera& ca
         return false;
     }
     const LightLayer* light = light_on_ ? &lightmap_.layer() : nullptr;
-    return view_.draw(pano_, frame_, clamp(camera, width, height), fb, width, height, light, options_.composite, error);
+    const Camera cam = options_.clamp_view ? clamp(camera, width, height) : camera;
+    return view_.draw(pano_, frame_, cam, fb, width, height, light, options_.composite, error);
 }
 
 bool parse_size(const std::string& s, int* w, int* h) {

@@ -17,6 +17,7 @@ namespace pl {
 
 struct RendererOptions {
     int max_texture_size = 0;   // > 0: tile at this size or less (debug); else GL's maximum
+    bool clamp_view = true;     // false: draw the camera as given (tests that aim at single texels)
     int lightmap_width = 0;     // 0: the panorama's width, at most 4096 (and the GPU's limit)
     int lightmap_height = 0;    // 0: keeps the panorama's aspect
     LightmapOptions lightmap;

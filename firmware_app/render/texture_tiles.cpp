@@ -41,11 +41,11 @@ TilePlan plan_tiles(int width, int height, int max_size, bool npot_repeat) {
     return plan;
 }
 
-std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border) {
-    const int tw = core.w + 2 * border, th = core.h + 2 * border;
+std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border, int top, int bottom) {
+    const int tw = core.w + 2 * border, th = core.h + top + bottom;
     std::vector<unsigned char> out(size_t(tw) * size_t(th) * 4);
     for (int y = 0; y < th; ++y) {
-        const int sy = std::clamp(core.y0 - border + y, 0, image.height - 1);
+        const int sy = std::clamp(core.y0 - top + y, 0, image.height - 1);
         const unsigned char* src_row = image.rgba.data() + size_t(sy) * size_t(image.width) * 4;
         unsigned char* dst = out.data() + size_t(y) * size_t(tw) * 4;
         for (int x = 0; x < tw; ++x) {
@@ -76,11 +76,15 @@ bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, Panor
     out->columns = plan.columns;
     out->rows = plan.rows;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (const TileRect& core : plan.cores) {
+    for (size_t index = 0; index < plan.cores.size(); ++index) {
+        const TileRect& core = plan.cores[index];
+        const int row = int(index) / plan.columns;
+        const int top = row > 0 ? plan.border : 0, bottom = row + 1 < plan.rows ? plan.border : 0;
         TextureTile tile;
         tile.core = core;
+        tile.border_top = top;
         tile.tex_width = core.w + 2 * plan.border;
-        tile.tex_height = core.h + 2 * plan.border;
+        tile.tex_height = core.h + top + bottom;
         const bool pot = is_pot(tile.tex_width) && is_pot(tile.tex_height);
         // Mipmaps need NPOT support (or a POT tile) and explicit gradients in the shader: with
         // implicit derivatives the azimuth wrap would pick the smallest mip along the seam.
@@ -91,7 +95,7 @@ bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, Panor
             glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                          image.rgba.data());
         } else {
-            const std::vector<unsigned char> px = tile_pixels(image, core, plan.border);
+            const std::vector<unsigned char> px = tile_pixels(image, core, plan.border, top, bottom);
             glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tile.tex_width, tile.tex_height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                          px.data());
         }

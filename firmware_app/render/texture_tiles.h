@@ -27,13 +27,16 @@ struct TilePlan {
 TilePlan plan_tiles(int width, int height, int max_size, bool npot_repeat);
 inline constexpr int kTileBorder = 16;
 
-// The tile's texels with its border: (w + 2b) x (h + 2b) RGBA, columns wrapped, rows clamped.
-std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border);
+// The tile's texels with its border: (w + 2b) x (h + top + bottom) RGBA, columns wrapped.
+// Rows get a border only towards a neighbouring tile: at the panorama's top and bottom edge the
+// texture's own CLAMP_TO_EDGE must act, as it does untiled, at every mip level.
+std::vector<unsigned char> tile_pixels(const Image& image, const TileRect& core, int border, int top, int bottom);
 
 struct TextureTile {
     unsigned texture = 0;
     TileRect core;
     int tex_width = 0, tex_height = 0;
+    int border_top = 0; // texture rows above the core
 };
 
 struct PanoramaTexture {

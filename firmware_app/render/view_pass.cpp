@@ -140,7 +140,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
         const float cx = float(tile.core.x0) + 0.5f * float(tile.core.w);
         glBindTexture(GL_TEXTURE_2D, tile.texture);
         glUniform3f(prog.uniform("u_tile_map"), cx, 0.5f * float(tile.core.w) + float(pano.border),
-                    float(pano.border - tile.core.y0));
+                    float(tile.border_top - tile.core.y0));
         glUniform2f(prog.uniform("u_tile_inv_size"), 1.f / float(tile.tex_width), 1.f / float(tile.tex_height));
         const float open = 1e9f;
         glUniform4f(prog.uniform("u_tile_core"), col == 0 ? -open : float(tile.core.x0),

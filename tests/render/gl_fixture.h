@@ -1,0 +1,37 @@
+// gl_fixture.h: what the GL tests share: one headless display per test process, synthetic
+// panoramas, the CPU reference sampler, and image comparison.
+#pragma once
+#include <gtest/gtest.h>
+#include <memory>
+#include <string>
+#include <vector>
+#include "display/display.h"
+#include "geometry/projection.h"
+#include "render/camera.h"
+#include "render/image_load.h"
+
+namespace pl::test {
+
+// The process's headless display (opened on first use; the test fails if it cannot open).
+Display* gl_display(int width = 256, int height = 192);
+
+// A width x height RGBA panorama: smooth colour waves plus an 8-texel checker, so both a
+// wrong sample position and a wrong filter show up as large differences.
+Image test_panorama(int width, int height);
+// Each texel's own index: R = i & 255, G = j & 255, B = (i >> 8) * 16 + (j >> 8).
+Image index_panorama(int width, int height);
+// The image rolled left by `columns`.
+Image roll_columns(const Image& image, int columns);
+
+// CPU reference: the view of `pano` (projection `frame`) through `camera`, bilinear at mip level 0
+// (wrap across the seam, clamp at top and bottom), rays exactly as camera.h defines them.
+Image reference_view(const Image& pano, const PanoramaFrame& frame, const Camera& camera, int width, int height);
+
+// Largest per-channel RGB difference.
+int max_difference(const Image& a, const Image& b);
+
+// Renders `pano` through the PanoramaRenderer into a fresh FBO of width x height.
+Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camera, int width, int height,
+              int max_texture_size = 0, bool clamp_view = true);
+
+} // namespace pl::test
