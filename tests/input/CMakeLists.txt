@@ -7,7 +7,7 @@ add_executable(test_input
   test_mock.cpp
   test_spec.cpp)
 target_link_libraries(test_input PRIVATE pl_input pl_warnings GTest::gtest_main)
-gtest_discover_tests(test_input PROPERTIES LABELS unit)
+gtest_discover_tests(test_input TEST_PREFIX "input." PROPERTIES LABELS unit)
 
 if(PANOLIGHT_BENCH)
   add_executable(bench_input bench_input.cpp)
