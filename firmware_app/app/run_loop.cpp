@@ -322,7 +322,8 @@ int run_player(const RunOptions& o) {
         trace_write(&trace, rec);
 
         ++frame;
-        sim_ns += frame_interval_ns;
+        // Exact multiples of 1/HZ (no drift): frame 30 at 30 Hz is exactly 1 s.
+        sim_ns = clock_origin_ns + static_cast<int64_t>(std::llround(static_cast<double>(frame) * 1e9 / std::max(fixed_hz, 1.0)));
         next_frame_real_ns += frame_interval_ns;
         if (fixed_hz <= 0 && next_frame_real_ns < monotonic_now_ns()) next_frame_real_ns = monotonic_now_ns();
         if (o.frames >= 0 && frame >= o.frames) break;

@@ -1,0 +1,8 @@
+# tests/sim: the simulated-input runs. Mock scripts drive `panolight run` headless on the fixed
+# clock; check_sim.py asserts on the trace and the screenshots (label `sim`).
+foreach(s turn_both_ways press_axis idle_demo takeover lost_regained time_of_day)
+  add_test(NAME sim_${s}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sim.py $<TARGET_FILE:panolight> ${s}
+            ${CMAKE_CURRENT_BINARY_DIR}/out)
+  set_tests_properties(sim_${s} PROPERTIES LABELS sim TIMEOUT 600)
+endforeach()
