@@ -88,16 +88,34 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
     mask.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0);
     const std::vector<Beam> beams = light_beams(scene, light);
     if (beams.empty()) return mask;
+    // The texel directions of projection.h, with the sines per column and the rows' heights
+    // computed once (directions need not be unit for the box exit).
     const PanoramaFrame& frame = scene.panorama.frame;
+    std::vector<double> col_s(static_cast<size_t>(width)), col_c(static_cast<size_t>(width));
+    for (int i = 0; i < width; ++i) {
+        const double phi = ((i + 0.5) / width - 0.5) * 2.0 * std::numbers::pi;
+        col_s[static_cast<size_t>(i)] = std::sin(phi);
+        col_c[static_cast<size_t>(i)] = std::cos(phi);
+    }
     for (int j = 0; j < height; ++j) {
+        const double v = (j + 0.5) / height;
+        double ce = 1.0, y;
+        if (frame.projection == Projection::cylindrical) {
+            y = frame.top + (frame.bottom - frame.top) * v;
+        } else {
+            const double el = (0.5 - v) * std::numbers::pi;
+            ce = std::cos(el);
+            y = std::sin(el);
+        }
+        unsigned char* row = mask.data() + static_cast<size_t>(j) * static_cast<size_t>(width);
         for (int i = 0; i < width; ++i) {
-            const glm::dvec3 dir = texel_direction(frame, i, j, width, height);
+            const glm::dvec3 dir(ce * col_s[static_cast<size_t>(i)], y, -ce * col_c[static_cast<size_t>(i)]);
             const BoxExit hit = ray_box_exit(scene.room, dir);
             if (!std::isfinite(hit.t)) continue;
             const glm::dvec3 p = dir * hit.t;
             for (const Beam& b : beams) {
                 if (beam_contains(b, p, hit.face)) {
-                    mask[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)] = 255;
+                    row[i] = 255;
                     break;
                 }
             }

@@ -48,6 +48,13 @@ std::vector<glm::dvec3> lit_polygon(const Room& room, Face face, const Beam& bea
     std::vector<glm::dvec3> poly;
     if (face == beam.face) return poly;
     poly = face_rectangle(room, face);
+    // Most faces are wholly outside one of the beam's planes: reject those before clipping.
+    for (size_t k = 1; k < beam.planes.size(); ++k) {
+        const BeamPlane& pl = beam.planes[k];
+        bool any_inside = false;
+        for (const glm::dvec3& p : poly) any_inside = any_inside || glm::dot(pl.n, p) + pl.d >= 0.0;
+        if (!any_inside) return {};
+    }
     const int ax = face_axis(face);
     const double value = face_value(room, face);
     const double scale = std::max(1.0, glm::length(room.max - room.min));

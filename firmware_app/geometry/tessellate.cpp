@@ -21,33 +21,39 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// The panorama's (phi, w) -> pixel mapping and the image's w range.
+// The panorama's (phi, slope) -> pixel mapping. Inside, a point's height is its slope
+// s = y / rho (rho = sqrt(x^2 + z^2)), +-inf below or above the eye; the image row is linear in s
+// on a cylinder and in atan(s) on an equirectangular image.
 struct PanoMap {
     bool cyl = true;
-    double top = 1.5, bottom = -1.5; // w at the image's top and bottom edges
+    double top = 1.5, bottom = -1.5; // cylindrical: the slopes at the image's top and bottom edges
     double width = 1, height = 1;
     double x_of(double phi) const { return std::clamp((phi / (2.0 * kPi) + 0.5) * width, 0.0, width); }
-    double y_of(double w) const { return std::clamp((top - w) / (top - bottom) * height, 0.0, height); }
-    double px_per_w() const { return height / (top - bottom); }
+    double y_of(double slope) const {
+        const double v = cyl ? (top - slope) / (top - bottom) : 0.5 - std::atan(slope) / kPi;
+        return std::clamp(v * height, 0.0, height);
+    }
+    // Inverse of y_of for a row inside the image.
+    double slope_of_y(double y) const {
+        const double v = y / height;
+        return cyl ? top + (bottom - top) * v : std::tan((0.5 - v) * kPi);
+    }
 };
 
 PanoMap make_map(const PanoramaFrame& f, int width, int height) {
     PanoMap m;
     m.cyl = f.projection == Projection::cylindrical;
-    m.top = m.cyl ? f.top : kPi / 2.0;
-    m.bottom = m.cyl ? f.bottom : -kPi / 2.0;
+    m.top = f.top;
+    m.bottom = f.bottom;
     m.width = width;
     m.height = height;
     return m;
 }
 
-double w_of(const PanoMap& m, const glm::dvec3& p) {
-    const double rho = std::hypot(p.x, p.z);
-    if (m.cyl) {
-        if (rho > 0.0) return p.y / rho;
-        return p.y > 0.0 ? INFINITY : -INFINITY;
-    }
-    return std::atan2(p.y, rho);
+double slope_of(const glm::dvec3& p) {
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    if (rho > 0.0) return p.y / rho;
+    return p.y > 0.0 ? INFINITY : -INFINITY;
 }
 
 // Quadrant-aware azimuth: points on x = 0 get the sign of the quadrant's x, so the seam
@@ -58,26 +64,21 @@ double phi_of(const glm::dvec3& p, double sx) {
 }
 
 // Keeps sign * p[axis] >= 0, with the new vertices exactly on p[axis] = 0.
-std::vector<glm::dvec3> clip_axis(const std::vector<glm::dvec3>& poly, int axis, double sign) {
-    std::vector<glm::dvec3> out;
+void clip_axis(const std::vector<glm::dvec3>& poly, int axis, double sign, std::vector<glm::dvec3>* out) {
+    out->clear();
     const size_t n = poly.size();
     for (size_t i = 0; i < n; ++i) {
         const glm::dvec3& a = poly[i];
         const glm::dvec3& b = poly[(i + 1) % n];
         const double da = sign * a[axis], db = sign * b[axis];
-        if (da >= 0.0) out.push_back(a);
+        if (da >= 0.0 && (out->empty() || a != out->back())) out->push_back(a);
         if ((da >= 0.0) != (db >= 0.0)) {
             glm::dvec3 p = a + (b - a) * (da / (da - db));
             p[axis] = 0.0;
-            out.push_back(p);
+            if (out->empty() || p != out->back()) out->push_back(p);
         }
     }
-    // Drop repeats (a vertex on the clip line is kept once).
-    std::vector<glm::dvec3> clean;
-    for (const glm::dvec3& p : out)
-        if (clean.empty() || p != clean.back()) clean.push_back(p);
-    while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
-    return clean;
+    while (out->size() > 1 && out->front() == out->back()) out->pop_back();
 }
 
 double polygon_area(const std::vector<glm::dvec3>& poly) {
@@ -86,28 +87,73 @@ double polygon_area(const std::vector<glm::dvec3>& poly) {
     return 0.5 * glm::length(a);
 }
 
-// The lit span [lo, hi] of w along the line of azimuth phi, clamped to the image.
+// The point of face `face` seen at horizontal direction h = (sin phi, -cos phi) and slope s.
+glm::dvec3 face_point(const Room& room, Face face, const glm::dvec2& h, double slope) {
+    const int ax = face_axis(face);
+    const double value = face_value(room, face);
+    glm::dvec3 p;
+    if (!std::isfinite(slope)) {
+        p = glm::dvec3(0.0, value, 0.0); // straight below or above the eye (floor or ceiling)
+    } else {
+        const glm::dvec3 dir(h.x, slope, h.y);
+        p = dir[ax] != 0.0 ? dir * (value / dir[ax]) : glm::dvec3(0.0);
+    }
+    p[ax] = value;
+    for (int a = 0; a < 3; ++a) p[a] = std::clamp(p[a], room.min[a], room.max[a]);
+    return p;
+}
+
+// The lit span along the line of one azimuth: its low and high ends (by slope), clamped to
+// the image, as pixel rows and room points.
 struct Span {
-    double lo, hi;
+    double y_lo, y_hi;      // pixel rows (y_lo >= y_hi: the low end is further down)
+    glm::dvec3 p_lo, p_hi;  // the room points there
+};
+
+struct Breakpoint {
+    double phi;
+    glm::dvec2 h; // (sin phi, -cos phi)
+    Span span;
+};
+
+// Buffers reused across one piece's quadrants (the tessellation runs on every light change).
+struct Scratch {
+    std::vector<glm::dvec3> half, quarter, at;
+    std::vector<double> slope, dist;
+    std::vector<int> side;
+    std::vector<std::pair<double, size_t>> order;
+    std::vector<Breakpoint> bps;
+    std::vector<QuadVertex> prev, cur;
 };
 
 struct QuadrantPiece {
     const PanoMap* map;
-    std::vector<glm::dvec3> poly;
-    std::vector<double> w;  // w of each vertex (unclamped)
+    const Room* room;
+    Face face;
+    const std::vector<glm::dvec3>& poly;
+    const std::vector<double>& slope; // each vertex's slope
+    std::vector<int>& side;
+    std::vector<double>& dist;
 
-    Span span_at(double phi) const {
-        const double mx = std::cos(phi), mz = std::sin(phi); // normal of the plane of azimuth phi
+    Span span_at(const glm::dvec2& h) const {
+        const double mx = -h.y, mz = h.x; // normal of the vertical plane of this azimuth
         double lo = INFINITY, hi = -INFINITY;
-        auto take = [&](double value) {
-            lo = std::min(lo, value);
-            hi = std::max(hi, value);
+        glm::dvec3 p_lo(0.0), p_hi(0.0);
+        auto take = [&](double s, const glm::dvec3& p) {
+            if (s < lo) {
+                lo = s;
+                p_lo = p;
+            }
+            if (s > hi) {
+                hi = s;
+                p_hi = p;
+            }
         };
         // Which side of the plane each vertex is on; within rounding of it counts as on it (a
         // cut through a vertex, a vertical edge, the point below the eye).
         const size_t n = poly.size();
         side.resize(n);
-        dist.resize(n);
+        dist.resize(n);  // (the buffers are the caller's; the piece itself does not change)
         double best = INFINITY;
         size_t best_i = 0;
         for (size_t i = 0; i < n; ++i) {
@@ -122,27 +168,27 @@ struct QuadrantPiece {
         }
         for (size_t i = 0; i < n; ++i) {
             const size_t j = (i + 1) % n;
-            if (side[i] == 0) take(w[i]);
+            if (side[i] == 0) take(slope[i], poly[i]);
             if (side[i] * side[j] < 0) {
                 const double da = dist[i], db = dist[j];
-                take(w_of(*map, poly[i] + (poly[j] - poly[i]) * (da / (da - db))));
+                const glm::dvec3 p = poly[i] + (poly[j] - poly[i]) * (da / (da - db));
+                take(slope_of(p), p);
             }
         }
-        if (lo > hi) take(w[best_i]); // the plane just misses (rounding at an extreme vertex)
-        return {std::clamp(lo, map->bottom, map->top), std::clamp(hi, map->bottom, map->top)};
+        if (lo > hi) take(slope[best_i], poly[best_i]); // the plane just misses (rounding at a tip)
+        if (map->cyl) { // the image ends at top and bottom: cut there, exactly on this line
+            if (lo < map->bottom) p_lo = face_point(*room, face, h, lo = map->bottom);
+            if (hi > map->top) p_hi = face_point(*room, face, h, hi = map->top);
+            if (lo > map->top) p_lo = face_point(*room, face, h, lo = map->top);
+            if (hi < map->bottom) p_hi = face_point(*room, face, h, hi = map->bottom);
+        }
+        return {map->y_of(lo), map->y_of(hi), p_lo, p_hi};
     }
-    mutable std::vector<int> side;
-    mutable std::vector<double> dist;
 };
 
-struct Breakpoint {
-    double phi;
-    Span span;
-};
-
-// Azimuths in (0, 1) along the edge a->b where it crosses the cone w = T (cylindrical rows:
-// y = T * rho with y of T's sign), so that no slice holds both a clamped and a free stretch.
-void cone_crossings(const glm::dvec3& a, const glm::dvec3& b, double T, double sx, std::vector<double>* out) {
+// Points in (0, 1) along the edge a->b where it crosses the cone slope = T (y = T * rho with y
+// of T's sign), so that no slice holds both a clamped and a free stretch of boundary.
+void cone_crossings(const glm::dvec3& a, const glm::dvec3& b, double T, std::vector<glm::dvec3>* out) {
     const glm::dvec3 d = b - a;
     const double T2 = T * T;
     const double A = d.y * d.y - T2 * (d.x * d.x + d.z * d.z);
@@ -167,7 +213,7 @@ void cone_crossings(const glm::dvec3& a, const glm::dvec3& b, double T, double s
         const glm::dvec3 p = a + d * s;
         if (T != 0.0 && (p.y > 0.0) != (T > 0.0)) continue;
         if (p.x == 0.0 && p.z == 0.0) continue;
-        out->push_back(phi_of(p, sx));
+        out->push_back(p);
     }
 }
 
@@ -179,38 +225,35 @@ struct Emitter {
     int rows;
     std::vector<PanoQuad>* quads;
 
-    QuadVertex vertex(double phi, double s, double c, double w) const {
-        const glm::dvec3 dir = map->cyl ? glm::dvec3(s, w, -c)
-                                        : glm::dvec3(std::cos(w) * s, std::sin(w), -std::cos(w) * c);
-        const int ax = face_axis(face);
-        const double value = face_value(*room, face);
-        glm::dvec3 p = dir[ax] != 0.0 ? dir * (value / dir[ax]) : glm::dvec3(0.0);
-        p[ax] = value;
-        for (int a = 0; a < 3; ++a) p[a] = std::clamp(p[a], room->min[a], room->max[a]);
+    QuadVertex vertex(const Breakpoint& b, const glm::dvec3& p, double y) const {
         QuadVertex v = shade_point(*shading, p, face);
-        v.px = {map->x_of(phi), map->y_of(w)};
+        v.px = {map->x_of(b.phi), y};
         return v;
     }
 
-    void emit(const std::vector<Breakpoint>& bps) const {
-        std::vector<QuadVertex> prev, cur;
+    void column_vertices(const Breakpoint& b, std::vector<QuadVertex>* out) const {
+        out->clear();
+        out->push_back(vertex(b, b.span.p_lo, b.span.y_lo));
+        for (int r = 1; r < rows; ++r) { // rows between: linear in the image row
+            const double y = b.span.y_lo + (b.span.y_hi - b.span.y_lo) * r / rows;
+            out->push_back(vertex(b, face_point(*room, face, b.h, map->slope_of_y(y)), y));
+        }
+        out->push_back(vertex(b, b.span.p_hi, b.span.y_hi));
+    }
+
+    void emit(const std::vector<Breakpoint>& bps, std::vector<QuadVertex>& prev, std::vector<QuadVertex>& cur) const {
         for (size_t k = 0; k < bps.size(); ++k) {
-            const Breakpoint& b = bps[k];
-            const double s = std::sin(b.phi), c = std::cos(b.phi);
-            cur.clear();
-            for (int r = 0; r <= rows; ++r) {
-                const double w = b.span.lo + (b.span.hi - b.span.lo) * r / rows;
-                cur.push_back(vertex(b.phi, s, c, w));
-            }
+            column_vertices(bps[k], &cur);
             if (k > 0) {
                 const Span& s0 = bps[k - 1].span;
-                if (s0.hi > s0.lo || b.span.hi > b.span.lo) {
-                    for (int r = 0; r < rows; ++r) {
+                const Span& s1 = bps[k].span;
+                if (s0.y_lo > s0.y_hi || s1.y_lo > s1.y_hi) { // not empty on both sides
+                    for (size_t r = 0; r < static_cast<size_t>(rows); ++r) {
                         PanoQuad q;
-                        q.v[0] = prev[static_cast<size_t>(r)];
-                        q.v[1] = cur[static_cast<size_t>(r)];
-                        q.v[2] = cur[static_cast<size_t>(r) + 1];
-                        q.v[3] = prev[static_cast<size_t>(r) + 1];
+                        q.v[0] = prev[r];
+                        q.v[1] = cur[r];
+                        q.v[2] = cur[r + 1];
+                        q.v[3] = prev[r + 1];
                         quads->push_back(q);
                     }
                 }
@@ -221,15 +264,15 @@ struct Emitter {
 };
 
 // Appends the breakpoints after `a` up to and including `b`, bisecting while a chord is off the
-// curve by more than the tolerance at its midpoint.
+// curve by more than the tolerance at its midpoint (the chords' ends lie on the curves).
 void refine(const QuadrantPiece& piece, const Breakpoint& a, const Breakpoint& b, double max_err_px,
             double min_dphi, int depth, std::vector<Breakpoint>* out) {
     if (depth > 0 && b.phi - a.phi > min_dphi) {
-        const double mid = 0.5 * (a.phi + b.phi);
-        const Breakpoint m{mid, piece.span_at(mid)};
-        const double k = piece.map->px_per_w();
-        const double err = std::max(std::fabs(m.span.lo - 0.5 * (a.span.lo + b.span.lo)),
-                                    std::fabs(m.span.hi - 0.5 * (a.span.hi + b.span.hi))) * k;
+        // The bisector of two directions less than 180 degrees apart is the mid azimuth.
+        const glm::dvec2 h = glm::normalize(a.h + b.h);
+        const Breakpoint m{0.5 * (a.phi + b.phi), h, piece.span_at(h)};
+        const double err = std::max(std::fabs(m.span.y_lo - 0.5 * (a.span.y_lo + b.span.y_lo)),
+                                    std::fabs(m.span.y_hi - 0.5 * (a.span.y_hi + b.span.y_hi)));
         if (err > max_err_px) {
             refine(piece, a, m, max_err_px, min_dphi, depth - 1, out);
             refine(piece, m, b, max_err_px, min_dphi, depth - 1, out);
@@ -239,50 +282,58 @@ void refine(const QuadrantPiece& piece, const Breakpoint& a, const Breakpoint& b
     out->push_back(b);
 }
 
-void tessellate_quadrant(const PanoMap& map, const Emitter& emitter, const std::vector<glm::dvec3>& poly, double sx,
-                         const TessOptions& tess) {
-    QuadrantPiece piece{&map, poly, {}, {}, {}};
-    struct Cut {
-        double phi;
-        int vertex;
-    };
-    std::vector<Cut> cuts;
-    for (size_t i = 0; i < poly.size(); ++i) {
-        piece.w.push_back(w_of(map, poly[i]));
-        if (poly[i].x == 0.0 && poly[i].z == 0.0) continue; // below/above the eye: every azimuth
-        cuts.push_back({phi_of(poly[i], sx), static_cast<int>(i)});
+Breakpoint breakpoint_at(const QuadrantPiece& piece, const glm::dvec3& p, double sx) {
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    const glm::dvec2 h(p.x / rho, p.z / rho);
+    return {phi_of(p, sx), h, piece.span_at(h)};
+}
+
+void tessellate_quadrant(const PanoMap& map, const Emitter& emitter, const Room& room, Face face,
+                         const std::vector<glm::dvec3>& poly, double sx, const TessOptions& tess, Scratch* sc) {
+    sc->slope.clear();
+    std::vector<glm::dvec3>& at = sc->at; // the points whose azimuths cut the piece into slices
+    at.clear();
+    for (const glm::dvec3& p : poly) {
+        sc->slope.push_back(slope_of(p));
+        if (p.x == 0.0 && p.z == 0.0) continue; // below/above the eye: every azimuth
+        at.push_back(p);
     }
+    const QuadrantPiece piece{&map, &room, face, poly, sc->slope, sc->side, sc->dist};
     if (map.cyl) {
-        std::vector<double> extra;
         for (size_t i = 0; i < poly.size(); ++i) {
-            cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.top, sx, &extra);
-            cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.bottom, sx, &extra);
+            cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.top, &at);
+            cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.bottom, &at);
         }
-        for (double p : extra) cuts.push_back({p, -1});
     }
-    if (cuts.size() < 2) return;
-    std::sort(cuts.begin(), cuts.end(), [](const Cut& a, const Cut& b) { return a.phi < b.phi; });
+    if (at.size() < 2) return;
+    std::vector<std::pair<double, size_t>>& order = sc->order;
+    order.clear();
+    for (size_t i = 0; i < at.size(); ++i) order.push_back({phi_of(at[i], sx), i});
+    std::sort(order.begin(), order.end());
     const double min_gap = 1e-12;
-    std::vector<Breakpoint> bps;
     const double min_dphi = 2.0 * kPi / map.width * 1e-3;
-    for (size_t k = 0; k < cuts.size(); ++k) {
-        if (!bps.empty() && cuts[k].phi - bps.back().phi <= min_gap) continue;
-        const Breakpoint b{cuts[k].phi, piece.span_at(cuts[k].phi)};
+    std::vector<Breakpoint>& bps = sc->bps;
+    bps.clear();
+    for (const auto& [phi, i] : order) {
+        if (!bps.empty() && phi - bps.back().phi <= min_gap) continue;
+        const Breakpoint b = breakpoint_at(piece, at[i], sx);
         if (bps.empty()) {
             bps.push_back(b);
             continue;
         }
         const Breakpoint a = bps.back();
         if (tess.level > 0) {
-            for (int c = 1; c <= tess.level; ++c) {
-                const double phi = c == tess.level ? b.phi : a.phi + (b.phi - a.phi) * c / tess.level;
-                bps.push_back(c == tess.level ? b : Breakpoint{phi, piece.span_at(phi)});
+            for (int c = 1; c < tess.level; ++c) {
+                const double ph = a.phi + (b.phi - a.phi) * c / tess.level;
+                const glm::dvec2 h(std::sin(ph), -std::cos(ph));
+                bps.push_back({ph, h, piece.span_at(h)});
             }
+            bps.push_back(b);
         } else {
             refine(piece, a, b, tess.max_error_px, min_dphi, 20, &bps);
         }
     }
-    emitter.emit(bps);
+    emitter.emit(bps, sc->prev, sc->cur);
 }
 
 } // namespace
@@ -334,18 +385,19 @@ void tessellate_piece(const Scene& scene, const Light& light, int width, int hei
     piece->quads.clear();
     if (width <= 0 || height <= 0 || piece->polygon.size() < 3) return;
     const PanoMap map = make_map(scene.panorama.frame, width, height);
-    if (!(map.top > map.bottom)) return;
+    if (map.cyl && !(map.top > map.bottom)) return;
     const VertexShading shading = make_shading(scene.windows[static_cast<size_t>(piece->window)], light);
     const int rows = tess.level > 0 ? tess.level : 1;
     const Emitter emitter{&map, &shading, &scene.room, piece->face, rows, &piece->quads};
     const double scale = std::max(1.0, glm::length(scene.room.max - scene.room.min));
+    Scratch sc;
     for (double sx : {-1.0, 1.0}) {
-        const std::vector<glm::dvec3> half = clip_axis(piece->polygon, 0, sx);
-        if (half.size() < 3) continue;
+        clip_axis(piece->polygon, 0, sx, &sc.half);
+        if (sc.half.size() < 3) continue;
         for (double sz : {-1.0, 1.0}) {
-            const std::vector<glm::dvec3> q = clip_axis(half, 2, sz);
-            if (q.size() < 3 || polygon_area(q) <= 1e-18 * scale * scale) continue;
-            tessellate_quadrant(map, emitter, q, sx, tess);
+            clip_axis(sc.half, 2, sz, &sc.quarter);
+            if (sc.quarter.size() < 3 || polygon_area(sc.quarter) <= 1e-18 * scale * scale) continue;
+            tessellate_quadrant(map, emitter, scene.room, piece->face, sc.quarter, sx, tess, &sc);
         }
     }
 }

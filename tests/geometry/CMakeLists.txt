@@ -21,3 +21,12 @@ file(GLOB GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 add_executable(geometry_tests ${GEOMETRY_TEST_SOURCES})
 target_link_libraries(geometry_tests PRIVATE pl_geometry pl_geometry_testutil GTest::gtest_main pl_warnings)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Benchmark: microseconds per recompute (not a test; one quick smoke run is labelled bench-quick).
+if(TARGET benchmark::benchmark)
+  add_executable(bench_geometry bench_geometry.cpp)
+  target_link_libraries(bench_geometry PRIVATE pl_geometry benchmark::benchmark pl_warnings)
+  add_test(NAME bench_geometry_smoke
+           COMMAND bench_geometry --benchmark_min_time=0.01 --benchmark_filter=quads_4windows$)
+  set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench-quick)
+endif()

@@ -43,6 +43,19 @@ MaskCompare compare_masks(const std::vector<unsigned char>& a, const std::vector
     return c;
 }
 
+int64_t edge_texels(const std::vector<unsigned char>& m, int width, int height) {
+    int64_t n = 0;
+    auto at = [&](int i, int j) { return m[static_cast<size_t>(j) * static_cast<size_t>(width) + static_cast<size_t>(i)] != 0; };
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            if (!at(i, j)) continue;
+            const bool edge = !at((i + 1) % width, j) || !at((i + width - 1) % width, j) ||
+                              (j > 0 && !at(i, j - 1)) || (j + 1 < height && !at(i, j + 1));
+            n += edge;
+        }
+    return n;
+}
+
 bool load_truth_case(const std::string& name, Scene* scene, GrayImage* mask, std::string* error) {
     const std::string dir = truth_dir() + "/" + name;
     if (!load_scene(dir + "/scene.toml", scene, error)) return false;

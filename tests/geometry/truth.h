@@ -27,6 +27,10 @@ struct MaskCompare {
 };
 MaskCompare compare_masks(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b);
 
+// Lit texels with an unlit 4-neighbour (wrapping at the seam): the patch's edge, where a
+// method that approximates curves can be wrong.
+int64_t edge_texels(const std::vector<unsigned char>& mask, int width, int height);
+
 // Loads case `name`'s scene.toml (image checked) and mask.png.
 bool load_truth_case(const std::string& name, Scene* scene, GrayImage* mask, std::string* error);
 
