@@ -13,14 +13,21 @@ if(_oiio_inc)
   set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
 endif()
 
+# Mask comparison and the truth folder's location (no image I/O: the plain unit tests start fast).
 add_library(pl_geometry_testutil STATIC truth.cpp)
 target_compile_definitions(pl_geometry_testutil PUBLIC PANOLIGHT_TRUTH_DIR="${PANOLIGHT_TRUTH_DIR}")
-target_link_libraries(pl_geometry_testutil PUBLIC pl_geometry PRIVATE OpenImageIO::OpenImageIO pl_warnings)
+target_link_libraries(pl_geometry_testutil PUBLIC pl_geometry PRIVATE pl_warnings)
 
-file(GLOB GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(geometry_tests ${GEOMETRY_TEST_SOURCES})
+add_executable(geometry_tests test_projection.cpp test_scene.cpp test_oracle.cpp test_quads_random.cpp
+               test_stability.cpp)
 target_link_libraries(geometry_tests PRIVATE pl_geometry pl_geometry_testutil GTest::gtest_main pl_warnings)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Against the POV-Ray truth masks (read with OpenImageIO, in this binary only).
+add_executable(geometry_truth_tests truth_io.cpp test_oracle_truth.cpp test_quads_truth.cpp)
+target_link_libraries(geometry_truth_tests PRIVATE pl_geometry pl_geometry_testutil OpenImageIO::OpenImageIO
+                      GTest::gtest_main pl_warnings)
+gtest_discover_tests(geometry_truth_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Benchmark: microseconds per recompute (not a test; one quick smoke run is labelled bench-quick).
 if(TARGET benchmark::benchmark)
@@ -29,4 +36,18 @@ if(TARGET benchmark::benchmark)
   add_test(NAME bench_geometry_smoke
            COMMAND bench_geometry --benchmark_min_time=0.01 --benchmark_filter=quads_4windows$)
   set_tests_properties(bench_geometry_smoke PROPERTIES LABELS bench-quick)
+endif()
+
+# The `panolight quads` command: JSON for a truth case, and usage errors exit 2.
+if(TARGET panolight AND EXISTS ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml)
+  add_test(NAME quads_cli_json
+           COMMAND panolight quads --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --size 1024x256)
+  set_tests_properties(quads_cli_json PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "\"size\": \\[1024, 256\\].*\"face\": \"x_min\", \"window\": 0.*\"quads\": \\[\\[\\[")
+  add_test(NAME quads_cli_bad_sun
+           COMMAND ${CMAKE_COMMAND} -E env panolight_dummy=1 $<TARGET_FILE:panolight> quads
+                   --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --sun 10)
+  set_tests_properties(quads_cli_bad_sun PROPERTIES LABELS unit WILL_FAIL TRUE)
+  add_test(NAME quads_cli_missing_scene COMMAND panolight quads --scene ${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.toml)
+  set_tests_properties(quads_cli_missing_scene PROPERTIES LABELS unit WILL_FAIL TRUE)
 endif()

@@ -1,28 +1,11 @@
-// test_oracle.cpp: the CPU oracle (light_beams + per-texel test) against the nine POV-Ray truth
-// masks, and the beam's refusals (light behind the wall, in its plane, inside the room).
+// test_oracle.cpp: the beams' planes and refusals (light behind the wall, in its plane, inside
+// the room) and the CPU oracle's basic behaviour; test_oracle_truth.cpp checks it against POV-Ray.
 #include <gtest/gtest.h>
 #include <cmath>
 #include "geometry/highlight.h"
-#include "truth.h"
 
 namespace pl {
 namespace {
-
-class OracleTruth : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(OracleTruth, MatchesPovRayMaskExactly) {
-    if (test::truth_dir().empty()) GTEST_SKIP() << "truth folder " << PANOLIGHT_TRUTH_DIR << " absent";
-    Scene scene;
-    test::GrayImage truth;
-    std::string err;
-    ASSERT_TRUE(test::load_truth_case(GetParam(), &scene, &truth, &err)) << err;
-    const std::vector<unsigned char> mask = oracle_mask(scene, scene.light, truth.width, truth.height);
-    const test::MaskCompare c = test::compare_masks(mask, truth.pixels);
-    EXPECT_GT(c.both, 1000) << GetParam();
-    EXPECT_EQ(c.differ(), 0) << GetParam() << ": oracle-only " << c.only_a << ", truth-only " << c.only_b;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllCases, OracleTruth, ::testing::ValuesIn(test::kTruthCases));
 
 Scene simple_scene() {
     Scene s;

@@ -1,7 +1,6 @@
-// truth.cpp: see truth.h.
+// truth.cpp: see truth.h (the parts without image I/O).
 #include "truth.h"
 #include <filesystem>
-#include <OpenImageIO/imageio.h>
 
 namespace pl::test {
 
@@ -12,23 +11,6 @@ std::string truth_dir() {
     const std::string d = PANOLIGHT_TRUTH_DIR;
     std::error_code ec;
     return std::filesystem::is_directory(d + "/straight", ec) ? d : std::string();
-}
-
-bool read_gray(const std::string& path, GrayImage* out, std::string* error) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        *error = path + ": " + OIIO::geterror();
-        return false;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    out->width = spec.width;
-    out->height = spec.height;
-    out->pixels.assign(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height), 0);
-    if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, out->pixels.data())) {
-        *error = path + ": " + in->geterror();
-        return false;
-    }
-    return true;
 }
 
 MaskCompare compare_masks(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
@@ -54,12 +36,6 @@ int64_t edge_texels(const std::vector<unsigned char>& m, int width, int height) 
             n += edge;
         }
     return n;
-}
-
-bool load_truth_case(const std::string& name, Scene* scene, GrayImage* mask, std::string* error) {
-    const std::string dir = truth_dir() + "/" + name;
-    if (!load_scene(dir + "/scene.toml", scene, error)) return false;
-    return read_gray(dir + "/mask.png", mask, error);
 }
 
 } // namespace pl::test
