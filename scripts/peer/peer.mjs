@@ -114,6 +114,8 @@ function coresBetween(a, b) {
   return ticks / CLK_TCK / ((b.at - a.at) / 1000);
 }
 
+const ticksOf = (sample) => [...sample.ticks.values()].reduce((a, b) => a + b, 0);
+
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const epochMs = () => performance.timeOrigin + performance.now();
 
@@ -174,7 +176,7 @@ async function measurePannellum(args, port, runIndex) {
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM, headless: true, args: flags, viewport: SIZE, timeout: 60000,
   });
-  const result = { side: 'pannellum', run: runIndex };
+  const result = { side: 'pannellum', run: runIndex, loadavg_1min: os.loadavg()[0] };
   try {
     result.browser_ready_s = (epochMs() - launchAt) / 1000;
     const page = context.pages()[0] || await context.newPage();
@@ -183,11 +185,13 @@ async function measurePannellum(args, port, runIndex) {
     await page.goto(`http://127.0.0.1:${port}/?hfov=${HFOV_DEG.toFixed(3)}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
     await page.waitForFunction(() => window.peer && (window.peer.first_frame_at || window.peer.error),
       null, { timeout: 60000, polling: 10 });
+    const atFirst = sampleTree(process.pid, false);
     const peer = await page.evaluate(() => window.peer);
     if (peer.error) throw new Error(`Pannellum: ${peer.error}`);
     if (consoleErrors.length) throw new Error(`page error: ${consoleErrors[0]}`);
     result.first_frame_s = (peer.load_at - launchAt) / 1000;        // the load event
     result.first_present_s = (peer.first_frame_at - launchAt) / 1000; // two frames later
+    result.first_frame_cpu_s = ticksOf(atFirst) / CLK_TCK; // everything the tree did to get there
     result.gl = await page.evaluate(() => window.peerGlInfo());
 
     // The rotation window: the page turns the view per animation frame; here we sample the tree.
@@ -236,7 +240,11 @@ function countLines(file) {
   }
 }
 
-async function measurePanolight(args, runIndex) {
+// plain = false: the demo (view turning, sun moving, so the sun patch is recomputed and its
+// light map redrawn every frame). plain = true: the plain view, no demo and a still sun, so no
+// relighting; the view stands still, which costs panolight the same per frame (it redraws the
+// whole view every frame, whatever the yaw).
+async function measurePanolight(args, runIndex, plain) {
   const bin = args.panolight;
   if (!bin || !fs.existsSync(bin)) throw new Error(`no panolight executable at '${bin}'`);
   const commands = panolightCommands(bin);
@@ -244,36 +252,38 @@ async function measurePanolight(args, runIndex) {
     if (commands.includes('render')) return measurePanolightRender(args, runIndex);
     throw new Error(`${bin} has neither 'run' nor 'render' (it has: ${commands.join(' ') || 'none'})`);
   }
-  const trace = path.join(args.out, `panolight-trace-${runIndex}.jsonl`);
+  const tag = `${plain ? 'plain' : 'demo'}-${runIndex}`;
+  const trace = path.join(args.out, `panolight-trace-${tag}.jsonl`);
   fs.rmSync(trace, { force: true });
-  // A config of our own: the demo pans as fast as the Pannellum page turns, and nothing comes
-  // from /etc/panolight/panolight.toml.
-  const config = path.join(args.out, 'panolight.toml');
-  fs.writeFileSync(config, `# Written by scripts/peer/peer.mjs: the demo pans as fast as the Pannellum page turns.\n` +
-    `[demo]\nstart = true\npan_deg_per_s = ${YAW_DEG_PER_S}.0\n`);
+  // A config of our own, so nothing comes from /etc/panolight/panolight.toml: the demo pans as
+  // fast as the Pannellum page turns; the plain view never falls into the demo.
+  const config = path.join(args.out, `panolight-${plain ? 'plain' : 'demo'}.toml`);
+  fs.writeFileSync(config, `# Written by scripts/peer/peer.mjs for the ${plain ? 'plain view (no demo, still sun)' : 'demo'}.\n` +
+    (plain ? `[demo]\nstart = false\nidle_timeout_s = 0.0\n` : `[demo]\nstart = true\npan_deg_per_s = ${YAW_DEG_PER_S}.0\n`));
   // --duration counts from the display's opening, start-up included, so it cannot end a window
   // that starts at the first frame: the driver stops the player with SIGTERM (its clean stop,
   // exit 0) after the window; --duration is only a backstop.
   const duration = args.window + 120;
   const common = ['--config', config, '--display', 'headless', '--size', `${SIZE.width}x${SIZE.height}`,
-    '--scene', args.scene, '--demo', '--clock', 'real', '--fov', String(VFOV_DEG)];
+    '--scene', args.scene, ...(plain ? ['--input', 'none'] : ['--demo']), '--clock', 'real', '--fov', String(VFOV_DEG)];
   const argv = ['run', ...common, '--duration', String(duration), '--trace', trace];
-  const log = fs.openSync(path.join(args.out, `panolight-${runIndex}.log`), 'w');
+  const log = fs.openSync(path.join(args.out, `panolight-${tag}.log`), 'w');
   const launchAt = epochMs();
   const child = spawn(bin, argv, { stdio: ['ignore', log, log] });
   const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
   let exit = null;
   exited.then((e) => { exit = e; });
-  const result = { side: 'panolight', run: runIndex, command: `panolight ${argv.join(' ')}` };
+  const result = { side: plain ? 'panolight_plain' : 'panolight', run: runIndex, loadavg_1min: os.loadavg()[0], command: `panolight ${argv.join(' ')}` };
   try {
     // First present: the first trace line (written and flushed after the frame is presented).
     while (!exit && countLines(trace) === 0) {
       if (epochMs() - launchAt > 60000) throw new Error('no frame within 60 s');
       await sleep(2);
     }
-    if (exit && countLines(trace) === 0) throw new Error(`panolight exited (${exit.code ?? exit.signal}) before its first frame; see ${args.out}/panolight-${runIndex}.log`);
+    if (exit && countLines(trace) === 0) throw new Error(`panolight exited (${exit.code ?? exit.signal}) before its first frame; see ${args.out}/panolight-${tag}.log`);
     result.first_frame_s = (epochMs() - launchAt) / 1000;
     const start = sampleTree(child.pid, true);
+    result.first_frame_cpu_s = ticksOf(start) / CLK_TCK;
     const framesAtStart = countLines(trace);
     const window = sleep(args.window * 1000);
     const samples = await sampleUntil(window, child.pid, true, 1000);
@@ -289,19 +299,22 @@ async function measurePanolight(args, runIndex) {
     child.kill('SIGTERM');
     const e = await Promise.race([exited, sleep(10000).then(() => null)]);
     if (!e) throw new Error('panolight did not stop within 10 s of SIGTERM');
-    if (e.code !== 0) throw new Error(`panolight exited with ${e.code ?? e.signal}; see ${args.out}/panolight-${runIndex}.log`);
+    if (e.code !== 0) throw new Error(`panolight exited with ${e.code ?? e.signal}; see ${args.out}/panolight-${tag}.log`);
     const lines = fs.readFileSync(trace, 'utf8').trim().split('\n').map((l) => JSON.parse(l));
     const renderMs = lines.map((l) => l.render_ms).filter((v) => typeof v === 'number').sort((a, b) => a - b);
     result.trace_frames = lines.length;
     result.render_ms_median = renderMs.length ? renderMs[renderMs.length >> 1] : null;
     const yaws = lines.map((l) => l.view_yaw_deg).filter((v) => typeof v === 'number');
     result.view_turned = yaws.length > 1 && Math.max(...yaws) - Math.min(...yaws) > 1;
+    const recomputes = lines.slice(1).filter((l) => l.recompute_us > 0).length;
+    result.relit_frames_share = lines.length > 1 ? recomputes / (lines.length - 1) : 0;
+    if (!plain && !result.view_turned) throw new Error('the demo did not turn the view (view_yaw_deg in the trace)');
   } finally {
     if (!exit) child.kill('SIGTERM');
     await exited;
     fs.closeSync(log);
   }
-  const m = /first frame presented ([0-9.]+) ms after start/.exec(fs.readFileSync(path.join(args.out, `panolight-${runIndex}.log`), 'utf8'));
+  const m = /first frame presented ([0-9.]+) ms after/.exec(fs.readFileSync(path.join(args.out, `panolight-${tag}.log`), 'utf8'));
   if (m) result.first_present_logged_s = Number(m[1]) / 1000; // from the display's opening, not the exec
   if (runIndex === 0) result.gl = { renderer: panolightGlRenderer(bin, common) };
   return result;
@@ -324,11 +337,11 @@ async function measurePanolightRender(args, runIndex) {
   const samples = await sampleUntil(exited, child.pid, true, 10);
   const e = await exited;
   const wall = (epochMs() - launchAt) / 1000;
-  fs.writeFileSync(path.join(args.out, `panolight-${runIndex}.log`), text);
+  fs.writeFileSync(path.join(args.out, `panolight-render-${runIndex}.log`), text);
   if (e.code !== 0) throw new Error(`panolight render exited with ${e.code ?? e.signal}: ${text.trim().split('\n').pop()}`);
   const last = samples.length ? samples[samples.length - 1] : first;
   return { side: 'panolight', run: runIndex, stand_in: true, command: `panolight ${argv.join(' ')}`,
-    first_frame_s: wall, fps: NaN, cpu_cores: coresBetween(first, last), window_s: (last.at - first.at) / 1000,
+    first_frame_s: wall, first_frame_cpu_s: ticksOf(last) / CLK_TCK, fps: NaN, cpu_cores: coresBetween(first, last), window_s: (last.at - first.at) / 1000,
     pss_mb: Math.max(first.pss_mb, ...samples.map((x) => x.pss_mb)), processes: last.count,
     gl: { renderer: 'see the run command, once it exists' } };
 }
@@ -356,35 +369,48 @@ const median = (xs) => {
 // ratio: how many times better panolight is (> 1: panolight better), so every row reads alike.
 const METRICS = [
   { key: 'first_frame_s', label: 'launch to first frame (s)', better: 'lower', digits: 3 },
+  // CPU seconds spent from launch to the first frame: start-up work, little disturbed by a busy machine.
+  { key: 'first_frame_cpu_s', label: 'CPU to first frame (s)', better: 'lower', digits: 2 },
   { key: 'fps', label: 'frames per second, turning', better: 'higher', digits: 1 },
   { key: 'pss_mb', label: 'PSS, whole process tree (MB)', better: 'lower', digits: 0 },
   { key: 'cpu_cores', label: 'CPU while turning (cores)', better: 'lower', digits: 2 },
+  // CPU time per frame: what a frame costs, the figure a busy shared machine disturbs least.
+  { key: 'cpu_ms_per_frame', label: 'CPU per frame (ms)', better: 'lower', digits: 0 },
 ];
+const withCpuPerFrame = (r) => ({ ...r, cpu_ms_per_frame: r.cpu_cores * 1000 / r.fps });
 
 function csvField(s) {
   s = String(s);
   return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
 
-function writeResults(args, pann, pano, panoError, setup) {
+// Rows KEY (Pannellum against panolight's demo) and KEY_plain (against panolight's plain view,
+// when measured); the Pannellum column is the same in both.
+function writeResults(args, pann, pano, plain, panoError, setup) {
+  pann = pann.map(withCpuPerFrame);
+  pano = pano.map(withCpuPerFrame);
+  plain = plain.map(withCpuPerFrame);
   const rows = [['metric', 'pannellum', 'panolight', 'ratio']];
   const table = [];
-  for (const m of METRICS) {
-    const a = median(pann.map((r) => r[m.key]));
-    const b = median(pano.map((r) => r[m.key]));
-    const ratio = m.better === 'higher' ? b / a : a / b;
-    const fmt = (x, d) => (Number.isFinite(x) ? x.toFixed(d) : 'NA');
-    rows.push([m.key, fmt(a, m.digits + 1), fmt(b, m.digits + 1), fmt(ratio, 2)]);
-    table.push([m.label, fmt(a, m.digits), fmt(b, m.digits), Number.isFinite(ratio) ? `${ratio.toFixed(1)}x` : 'NA']);
+  const fmt = (x, d) => (Number.isFinite(x) ? x.toFixed(d) : 'NA');
+  for (const [suffix, runs, note] of [['', pano, 'demo'], ['_plain', plain, 'plain']]) {
+    if (suffix && !runs.length) continue;
+    for (const m of METRICS) {
+      const a = median(pann.map((r) => r[m.key]));
+      const b = median(runs.map((r) => r[m.key]));
+      const ratio = m.better === 'higher' ? b / a : a / b;
+      rows.push([m.key + suffix, fmt(a, m.digits + 1), fmt(b, m.digits + 1), fmt(ratio, 2)]);
+      table.push([`${m.label} [${note}]`, fmt(a, m.digits), fmt(b, m.digits), Number.isFinite(ratio) ? `${ratio.toFixed(1)}x` : 'NA']);
+    }
   }
   rows.push(['gl_renderer', pann[0]?.gl?.renderer ?? 'NA', pano[0]?.gl?.renderer ?? 'NA', '']);
   rows.push(['runs', String(pann.length), String(pano.length), '']);
   rows.push(['command', 'chromium+pannellum', pano[0]?.stand_in ? 'STAND-IN: panolight render (one frame, no fps)' : 'panolight run', '']);
   fs.writeFileSync(path.join(args.out, 'peer.csv'), rows.map((r) => r.map(csvField).join(',')).join('\n') + '\n');
   fs.writeFileSync(path.join(args.out, 'peer.json'), JSON.stringify({ setup, pannellum: pann, panolight: pano,
-    panolight_error: panoError }, null, 2) + '\n');
+    panolight_plain: plain, panolight_error: panoError }, null, 2) + '\n');
 
-  const w = [30, 12, 12, 8];
+  const w = [40, 10, 10, 7];
   const line = (cells) => cells.map((c, i) => (i === 0 ? c.padEnd(w[i]) : c.padStart(w[i]))).join('  ');
   console.log(`\npeer: ${args.quick ? 'QUICK (timings not meaningful) ' : ''}median of ${args.runs} run(s), ` +
     `${SIZE.width}x${SIZE.height}, ${args.window} s turning at ${YAW_DEG_PER_S} deg/s, vertical fov ${VFOV_DEG} (hfov ${HFOV_DEG.toFixed(1)})`);
@@ -394,24 +420,31 @@ function writeResults(args, pann, pano, panoError, setup) {
   console.log(`panolight GL: ${pano[0]?.gl?.renderer ?? 'NA'}`);
   if (panoError) console.log(`panolight: NOT MEASURED: ${panoError}`);
   if (pano[0]?.stand_in) console.log(`panolight: STAND-IN (no 'run' yet): ${pano[0].command}`);
+  console.log(`[demo]: panolight's demo, view turning and the sun patch relit every frame; [plain]: no demo, still sun, no relighting`);
+  console.log(`load average (1 min) before each side: ${[...pann, ...pano, ...plain].map((r) => r.loadavg_1min.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
   console.log(`ratio: how many times better panolight is (> 1: panolight better)`);
   console.log(`wrote ${path.join(args.out, 'peer.csv')} and peer.json`);
 }
 
-// The CSV check that --quick (CI) relies on: header, the four metric rows with positive numbers.
+// The CSV check that --quick (CI) relies on: the header, and each metric row (KEY, and KEY_plain
+// unless panolight ran as the stand-in) with four fields and positive numbers. The stand-in has
+// no fps, so its fps and CPU-per-frame cells may be NA.
 function checkCsv(file) {
   const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
   if (lines[0] !== 'metric,pannellum,panolight,ratio') return `${file}:1: header is '${lines[0]}'`;
-  for (const m of METRICS) {
-    const i = lines.findIndex((l) => l.startsWith(`${m.key},`));
-    if (i < 0) return `${file}: no row '${m.key}'`;
-    const cells = lines[i].split(',');
-    if (cells.length !== 4) return `${file}:${i + 1}: ${cells.length} fields, want 4`;
-    const standIn = lines.some((l) => l.startsWith('command,') && l.includes('STAND-IN'));
-    for (const [j, c] of cells.slice(1).entries()) {
-      if (standIn && m.key === 'fps' && j > 0 && c === 'NA') continue;
-      const v = Number(c);
-      if (!(Number.isFinite(v) && v > 0)) return `${file}:${i + 1}: '${c}' is not a positive number`;
+  const standIn = lines.some((l) => l.startsWith('command,') && l.includes('STAND-IN'));
+  for (const suffix of standIn ? [''] : ['', '_plain']) {
+    for (const m of METRICS) {
+      const key = m.key + suffix;
+      const i = lines.findIndex((l) => l.startsWith(`${key},`));
+      if (i < 0) return `${file}: no row '${key}'`;
+      const cells = lines[i].split(',');
+      if (cells.length !== 4) return `${file}:${i + 1}: ${cells.length} fields, want 4`;
+      for (const [j, c] of cells.slice(1).entries()) {
+        if (standIn && (m.key === 'fps' || m.key === 'cpu_ms_per_frame') && j > 0 && c === 'NA') continue;
+        const v = Number(c);
+        if (!(Number.isFinite(v) && v > 0)) return `${file}:${i + 1}: '${c}' is not a positive number`;
+      }
     }
   }
   return '';
@@ -431,7 +464,7 @@ async function main() {
 
   const server = await startServer(args.image);
   const port = server.address().port;
-  const pann = [], pano = [];
+  const pann = [], pano = [], plain = [];
   let panoError = '';
   try {
     for (let i = 0; i < args.runs; i++) {
@@ -441,7 +474,13 @@ async function main() {
       if (!panoError) {
         console.log(`peer: run ${i + 1}/${args.runs}: panolight ...`);
         try {
-          pano.push(await measurePanolight(args, i));
+          const demo = await measurePanolight(args, i, false);
+          pano.push(demo);
+          if (!demo.stand_in) {
+            await sleep(1000);
+            console.log(`peer: run ${i + 1}/${args.runs}: panolight, plain view ...`);
+            plain.push(await measurePanolight(args, i, true));
+          }
         } catch (e) {
           panoError = e.message;
           console.error(`peer: panolight: ${panoError}`);
@@ -452,7 +491,7 @@ async function main() {
   } finally {
     server.close();
   }
-  writeResults(args, pann, pano, panoError, setup);
+  writeResults(args, pann, pano, plain, panoError, setup);
   const bad = checkCsv(path.join(args.out, 'peer.csv'));
   if (bad) die(`CSV not well formed: ${bad}`);
   if (panoError) process.exit(1);
