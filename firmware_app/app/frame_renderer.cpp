@@ -1,5 +1,6 @@
 // frame_renderer.cpp: the run loop's four renderer calls over pl_render's PanoramaRenderer.
 #include "app/frame_renderer.h"
+#include <GLES2/gl2.h>
 #include <chrono>
 #include "render/renderer.h"
 
@@ -40,6 +41,13 @@ bool frame_renderer_screenshot(const Display& display, const std::string& path, 
     std::vector<unsigned char> rgba;
     if (!read_framebuffer_rgba(display, &rgba, error)) return false;
     return save_png(path, display.width(), display.height(), 4, rgba.data(), error);
+}
+
+unsigned frame_renderer_gl_name_probe() {
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glDeleteTextures(1, &name);
+    return name;
 }
 
 } // namespace pl

@@ -24,4 +24,8 @@ bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double ya
 // Reads the display's framebuffer back and writes a PNG (row 0 at the top).
 bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error);
 
+// Generates and deletes one texture name. GL hands out the lowest free name, so this stays
+// flat over a soak run unless GL objects leak.
+unsigned frame_renderer_gl_name_probe();
+
 } // namespace pl

@@ -47,6 +47,31 @@ bool parse_clock(const std::string& s, double* fixed_hz, std::string* error) {
 
 namespace {
 
+bool same_health(const InputHealth& a, const InputHealth& b) {
+    return a.invalid_transitions == b.invalid_transitions && a.bounces_rejected == b.bounces_rejected &&
+           a.lost_events == b.lost_events && a.reconnects == b.reconnects && a.reports_rejected == b.reports_rejected;
+}
+
+void log_health(const char* name, const InputHealth& h) {
+    PL_INFO("input %s health: invalid_transitions=%llu bounces_rejected=%llu lost_events=%llu "
+            "reconnects=%llu reports_rejected=%llu",
+            name, static_cast<unsigned long long>(h.invalid_transitions),
+            static_cast<unsigned long long>(h.bounces_rejected), static_cast<unsigned long long>(h.lost_events),
+            static_cast<unsigned long long>(h.reconnects), static_cast<unsigned long long>(h.reports_rejected));
+}
+
+// Taken during static initialisation, just after exec: "time to first frame" counts from here.
+const int64_t g_process_start_ns = monotonic_now_ns();
+
+int64_t resident_kb() {
+    FILE* f = fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    long long size = 0, resident = 0;
+    const int n = fscanf(f, "%lld %lld", &size, &resident);
+    fclose(f);
+    return n == 2 ? resident * (sysconf(_SC_PAGESIZE) / 1024) : 0;
+}
+
 // The systemd notification socket; all no-ops without systemd or outside a service.
 void notify(const char* state) {
 #ifdef PANOLIGHT_HAVE_SYSTEMD
@@ -79,12 +104,15 @@ struct Inputs {
 };
 
 // "auto": the keyboard when a window is there; otherwise no input (the demo runs by itself).
-bool open_inputs(const std::string& spec, const Display& display, int64_t origin_ns,
-                 int long_press_ms, Inputs* out, std::string* error) {
+bool open_inputs(const InputConfig& config, const Display& display, int64_t origin_ns, Inputs* out,
+                 std::string* error) {
+    const std::string& spec = config.spec;
     if (spec == "none" || (spec == "auto" && std::string(display.name()) != "x11")) return true;
     InputOptions opts;
     opts.time_origin_ns = origin_ns;
-    opts.long_press_ms = long_press_ms;
+    opts.long_press_ms = config.long_press_ms;
+    opts.reopen_interval_ms = config.reopen_interval_ms;
+    opts.grab = config.grab;
     std::unique_ptr<InputBackend> b = open_input(spec == "auto" ? "keyboard" : spec, opts, error);
     if (!b) return false;
     out->backends.push_back(std::move(b));
@@ -149,15 +177,13 @@ int run_player(const RunOptions& o) {
     auto run_now = [&]() { return fixed_hz > 0 ? sim_ns : monotonic_now_ns(); };
 
     Inputs inputs;
-    if (!open_inputs(o.config.input.spec, *display, clock_origin_ns, o.config.input.long_press_ms, &inputs,
-                     &error)) {
+    if (!open_inputs(o.config.input, *display, clock_origin_ns, &inputs, &error)) {
         PL_ERROR("input: %s", error.c_str());
         return 1;
     }
     for (const auto& b : inputs.backends) PL_INFO("input %s", b->name());
 
-    Controller controller(o.config.control, scene.light, run_now());
-    if (o.config.control.start_in_demo) controller.enter_demo(run_now());
+    Controller controller(o.config.control, scene.light, run_now()); // starts in demo if asked
 
     TraceWriter trace;
     if (!o.trace_path.empty() && !trace_open(&trace, o.trace_path, &error)) {
@@ -179,6 +205,8 @@ int run_player(const RunOptions& o) {
     int64_t next_frame_real_ns = start_real_ns;
     bool stop = false, first_present = true;
     int64_t script_done_at = -1;
+    int64_t rss_kb = 0, gl_probe = 0;
+    std::vector<InputHealth> health(inputs.backends.size());
     int exit_code = 0;
 
     while (!stop) {
@@ -289,8 +317,8 @@ int run_player(const RunOptions& o) {
         }
         const int64_t present_real = monotonic_now_ns();
         if (first_present) {
-            PL_INFO("first frame presented %.1f ms after start",
-                    static_cast<double>(present_real - start_real_ns) / 1e6);
+            PL_INFO("first frame presented %.1f ms after process start",
+                    static_cast<double>(present_real - g_process_start_ns) / 1e6);
             notify("READY=1");
             first_present = false;
         }
@@ -319,6 +347,18 @@ int run_player(const RunOptions& o) {
         rec.latency_ms = latency_ms;
         rec.view_yaw_deg = yaw;
         rec.input_connected = out.device_present;
+        if (frame % 30 == 0) {
+            // Health counters are logged when they change, at most every 30 frames.
+            for (size_t i = 0; i < inputs.backends.size(); ++i) {
+                const InputHealth h = inputs.backends[i]->health();
+                if (!same_health(h, health[i])) log_health(inputs.backends[i]->name(), h);
+                health[i] = h;
+            }
+            rss_kb = resident_kb();
+            gl_probe = frame_renderer_gl_name_probe();
+        }
+        rec.rss_kb = rss_kb;
+        rec.gl_name_probe = gl_probe;
         trace_write(&trace, rec);
 
         ++frame;
@@ -334,14 +374,7 @@ int run_player(const RunOptions& o) {
         }
     }
     notify("STOPPING=1");
-    for (const auto& b : inputs.backends) {
-        InputHealth h = b->health();
-        PL_INFO("input %s health: invalid_transitions=%llu bounces_rejected=%llu lost_events=%llu "
-                "reconnects=%llu reports_rejected=%llu",
-                b->name(), static_cast<unsigned long long>(h.invalid_transitions),
-                static_cast<unsigned long long>(h.bounces_rejected), static_cast<unsigned long long>(h.lost_events),
-                static_cast<unsigned long long>(h.reconnects), static_cast<unsigned long long>(h.reports_rejected));
-    }
+    for (const auto& b : inputs.backends) log_health(b->name(), b->health());
     PL_INFO("ran %lld frames", static_cast<long long>(frame));
     trace_close(&trace);
     if (sig_fd >= 0) close(sig_fd);

@@ -43,7 +43,10 @@ std::string trace_line(const TraceRecord& r) {
         put_number(&s, "latency_ms", r.latency_ms, 3);
     s += ",";
     put_number(&s, "view_yaw_deg", r.view_yaw_deg, 3);
-    s += r.input_connected ? ",\"input_connected\":true}" : ",\"input_connected\":false}";
+    s += r.input_connected ? ",\"input_connected\":true" : ",\"input_connected\":false";
+    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_name_probe\":%lld}", static_cast<long long>(r.rss_kb),
+             static_cast<long long>(r.gl_name_probe));
+    s += buf;
     return s;
 }
 

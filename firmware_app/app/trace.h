@@ -22,6 +22,8 @@ struct TraceRecord {
     double latency_ms = -1.0;       // < 0: no event consumed this frame (written as null)
     double view_yaw_deg = 0.0;
     bool input_connected = true;
+    int64_t rss_kb = 0;             // resident memory (sampled every 30 frames)
+    int64_t gl_name_probe = 0;      // a fresh GL texture name: grows only if GL objects leak
 };
 
 struct TraceWriter {
