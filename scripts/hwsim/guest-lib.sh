@@ -99,3 +99,18 @@ hwsim_wait_trace_frames() {
   done
   hwsim_fail "trace $1: no frame within $2 s of starting panolight run"
 }
+
+# hwsim_write_scene OUT: the bundled room (HWSIM_SCENE) with its panorama swapped for the small
+# copy the build makes (HWSIM_SCENE_IMAGE), so that the light map is small enough for TCG.
+hwsim_write_scene() {
+  [ -f "${HWSIM_SCENE:-}" ] || hwsim_fail "no scene file HWSIM_SCENE='${HWSIM_SCENE:-}'"
+  [ -f "${HWSIM_SCENE_IMAGE:-}" ] ||
+    hwsim_fail "no small panorama HWSIM_SCENE_IMAGE='${HWSIM_SCENE_IMAGE:-}' (build target hwsim_data)"
+  sed "s#^image = .*#image = \"$HWSIM_SCENE_IMAGE\"#" "$HWSIM_SCENE" > "$1"
+  grep -q "^image = \"$HWSIM_SCENE_IMAGE\"" "$1" || hwsim_fail "$HWSIM_SCENE has no 'image = ' line to replace"
+}
+
+# hwsim_python ARGS...: Debian's python3 (a pyenv shim on PATH costs seconds under TCG)
+hwsim_python() {
+  if [ -x /usr/bin/python3 ]; then /usr/bin/python3 "$@"; else python3 "$@"; fi
+}

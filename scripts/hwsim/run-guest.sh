@@ -9,6 +9,7 @@
 #   writable host folder inside the guest (default: a fresh temporary folder, kept on failure).
 #   The guest's console goes to $HWSIM_WORK/console.log and, with --verbose or on failure, to
 #   stderr. Exit status 124: the guest did not finish within --timeout (default 120 s).
+#   PANOLIGHT_HWSIM_CPU overrides QEMU's -cpu model.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -63,8 +64,11 @@ rm -f "$work/exit-status" "$work/console.log"
   printf 'exec'; printf ' %q' "$@"; printf '\n'
 } > "$work/job.sh"
 
+# The emulated CPU: QEMU 7.2's TCG is the first with AVX/AVX2, and llvmpipe's JIT code crashed
+# on it; without AVX, llvmpipe and glibc take their SSE paths.
+default_cpu=max,-avx,-avx2,-fma,-f16c,-avx512f
 qemu=(qemu-system-x86_64
-  -machine pc,accel=tcg -cpu max -smp 1 -m 1G
+  -machine pc,accel=tcg -cpu "${PANOLIGHT_HWSIM_CPU:-$default_cpu}" -smp 1 -m 1G
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
   -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work"

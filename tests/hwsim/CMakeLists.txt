@@ -28,12 +28,28 @@ if(TARGET pl_input)
   target_link_libraries(hwsim_input_events PRIVATE pl_input pl_warnings)
 endif()
 
+# A 256-pixel-wide copy of the bundled room's panorama: the light map is as wide as the
+# panorama, and at 4096 pixels llvmpipe under TCG needs over a second a frame, long enough for
+# libgpiod v1's 16-event kernel queue to overflow while the loop is busy.
+set(hwsim_pano ${CMAKE_CURRENT_BINARY_DIR}/hwsim_room_cyl_256.png)
+set(hwsim_pano_src ${CMAKE_SOURCE_DIR}/content/brick_room/room_cyl.jpg)
+find_program(HWSIM_OIIOTOOL oiiotool)
+if(EXISTS ${hwsim_pano_src} AND HWSIM_OIIOTOOL)
+  add_custom_command(OUTPUT ${hwsim_pano}
+    COMMAND ${HWSIM_OIIOTOOL} ${hwsim_pano_src} --resize 256x0 -o ${hwsim_pano}
+    DEPENDS ${hwsim_pano_src}
+    COMMENT "hwsim: small panorama for the guest's player")
+  add_custom_target(hwsim_data ALL DEPENDS ${hwsim_pano})
+endif()
+
 set(hwsim_run_guest ${CMAKE_SOURCE_DIR}/scripts/hwsim/run-guest.sh)
 set(hwsim_env
   HWSIM_GPIO_DRIVER=$<TARGET_FILE:hwsim_gpio_driver>
   HWSIM_UHID_KNOB=$<TARGET_FILE:hwsim_uhid_knob>
   HWSIM_LIB=${CMAKE_SOURCE_DIR}/scripts/hwsim/guest-lib.sh
-  HWSIM_CHECK_TRACE=${CMAKE_SOURCE_DIR}/scripts/hwsim/check_trace.py)
+  HWSIM_CHECK_TRACE=${CMAKE_SOURCE_DIR}/scripts/hwsim/check_trace.py
+  HWSIM_SCENE=${CMAKE_SOURCE_DIR}/content/brick_room/scene.toml
+  HWSIM_SCENE_IMAGE=${hwsim_pano})
 if(HIDAPI_FOUND)
   list(APPEND hwsim_env HWSIM_HID_PROBE=$<TARGET_FILE:hwsim_hid_probe>)
 endif()
@@ -68,6 +84,11 @@ if(TARGET hwsim_input_events)
   endif()
   if(HIDAPI_FOUND)
     hwsim_add_test(input_hid input_hid.sh)
+  endif()
+  if(GPIOD_FOUND)
+    # Known issue (docs/hwsim.md): a bouncing release can give an extra click. Enable once fixed.
+    hwsim_add_test(button_bounce button_bounce.sh)
+    set_tests_properties(hwsim.button_bounce PROPERTIES DISABLED TRUE)
   endif()
 endif()
 

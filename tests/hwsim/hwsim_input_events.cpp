@@ -3,6 +3,9 @@
 // with the same poll-then-dispatch loop contract as the app's run loop (platform/input/input.h),
 // and reports what it decoded. The lane's tests compare that with what the drivers injected.
 //
+// --busy-ms N stands in for a frame's work: after poll() wakes, the loop is busy N ms before
+// it dispatches, as the player is while it renders; backends must decode the same then.
+//
 // Output: one JSON line per event ({"t_ns":..,"type":"rotate","detents":n}) with --events, and
 // at the end (after --duration-ms, or on SIGTERM) one summary line:
 //   {"detents":N,"rotate_events":N,"presses":N,"releases":N,"long_presses":N,"lost":N,
@@ -11,6 +14,7 @@
 // max_reconnect_ms: the longest time from a `lost` event to the next `connected` one.
 #include <poll.h>
 #include <signal.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -58,13 +62,15 @@ int main(int argc, char** argv) {
     std::string spec;
     long duration_ms = 10000;
     bool print_events = false;
+    long busy_ms = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string flag = argv[i];
         if (flag == "--input" && i + 1 < argc) spec = argv[++i];
         else if (flag == "--duration-ms" && i + 1 < argc) duration_ms = std::atol(argv[++i]);
         else if (flag == "--events") print_events = true;
+        else if (flag == "--busy-ms" && i + 1 < argc) busy_ms = std::atol(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: hwsim_input_events --input SPEC [--duration-ms N] [--events]\n");
+            std::fprintf(stderr, "usage: hwsim_input_events --input SPEC [--duration-ms N] [--events] [--busy-ms N]\n");
             return 2;
         }
     }
@@ -97,6 +103,10 @@ int main(int argc, char** argv) {
         pollfd p{backend->fd(), POLLIN, 0};
         const int timeout_ms = static_cast<int>((wait_ns + 999999) / 1000000);
         ::poll(&p, p.fd >= 0 ? 1 : 0, timeout_ms);
+        if (busy_ms > 0) {
+            timespec busy{busy_ms / 1000, (busy_ms % 1000) * 1000000};
+            ::nanosleep(&busy, nullptr);
+        }
         events.clear();
         backend->dispatch(pl::monotonic_now_ns(), &events);
         for (const pl::InputEvent& e : events) {

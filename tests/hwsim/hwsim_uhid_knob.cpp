@@ -350,6 +350,7 @@ void usage(FILE* out) {
         "  turn N                  N detents, positive clockwise\n"
         "  press | release | click\n"
         "  wait MS                 (answering the kernel meanwhile)\n"
+        "  wait-file PATH          wait until PATH exists (at most --open-timeout-ms)\n"
         "The device is plugged before the first action that needs it.\n");
 }
 
@@ -426,7 +427,20 @@ int main(int argc, char** argv) {
         else if (action == "click")
             ok = knob.button(true, &error) && knob.pause_ms(options.detent_ms, &error) &&
                  knob.button(false, &error);
-        else if ((action == "turn" || action == "wait") && i + 1 < argc && parse_long(argv[i + 1], &n)) {
+        else if (action == "wait-file" && i + 1 < argc) {
+            // Lets a test script hold the knob (plugged, answering the kernel) until the app
+            // under test is ready, e.g. has presented its first frames.
+            const std::string path = argv[++i];
+            const int64_t end = now_ms() + options.open_timeout_ms;
+            while (ok && ::access(path.c_str(), F_OK) != 0) {
+                if (now_ms() >= end) {
+                    error = path + " did not appear within the timeout";
+                    ok = false;
+                } else {
+                    ok = knob.pause_ms(20, &error);
+                }
+            }
+        } else if ((action == "turn" || action == "wait") && i + 1 < argc && parse_long(argv[i + 1], &n)) {
             ++i;
             ok = action == "turn" ? knob.turn(n, &error) : knob.pause_ms(n, &error);
         } else {

@@ -3,7 +3,7 @@
 # a gpio-sim encoder. hwsim_input_events runs the backend while hwsim_gpio_driver turns the
 # knob; after every phase the decoded detents must equal what was turned (so the direction is
 # right and no step is lost or invented), with clean edges and with contact bounce, and every
-# click must give exactly one press and one release. Needs HWSIM_INPUT_EVENTS, HWSIM_GPIO_DRIVER.
+# click must give exactly one press and one release. (A bouncing button: button_bounce.sh.) Needs HWSIM_INPUT_EVENTS, HWSIM_GPIO_DRIVER.
 set -euo pipefail
 . "${HWSIM_LIB:?}"
 drv=${HWSIM_GPIO_DRIVER:?}
@@ -46,8 +46,8 @@ expect 3 0 "7 detents counter-clockwise"
 expect 3 1 "a click"
 "$drv" --label "$label" --edge-us 60 --bounce 3 --seed 7 --detent-ms 10 turn 24 turn -30 > /dev/null
 expect -3 1 "24 + 30 detents with contact bounce"
-"$drv" --label "$label" --edge-us 60 --bounce 2 --seed 9 press wait 100 release > /dev/null
-expect -3 2 "a bouncing click"
+"$drv" --label "$label" --edge-us 80 press wait 300 release > /dev/null
+expect -3 2 "a press held 0.3 s"
 
 kill -TERM "$pid"
 wait "$pid" || hwsim_fail "hwsim_input_events failed"

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# button_bounce.sh (hwsim guest): the gpio backend's button debounce against a bouncing contact.
+# Each click is a press held 100 ms and a release, both with contact bounce (extra toggle pairs
+# 80 or 300 us apart, all within 1.5 ms, well inside the backend's 5 ms debounce window); the
+# backend must give exactly one press and one release per click, with the loop idle and with it
+# busy 30 ms a frame (--busy-ms, as the player is while it renders).
+# Known to fail at the time of writing (docs/hwsim.md, "Known issues"): a bouncing release
+# sometimes comes out as release, press, release -- an extra click, which switches the knob's
+# axis back. Registered DISABLED in CTest until the backend is fixed; run it with
+#   scripts/hwsim/run-guest.sh tests/hwsim/button_bounce.sh   (HWSIM_* as in CMakeLists.txt)
+set -euo pipefail
+. "${HWSIM_LIB:?}"
+drv=${HWSIM_GPIO_DRIVER:?}
+reader=${HWSIM_INPUT_EVENTS:?}
+work=${HWSIM_WORK:-/tmp}
+label=panolight-sim
+
+hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
+"$drv" --label "$label" rest > /dev/null
+failures=0
+for busy in 0 30; do
+  events="$work/button-bounce-$busy.jsonl"
+  "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW" --events --busy-ms "$busy" \
+    --duration-ms 60000 > "$events" &
+  pid=$!
+  hwsim_wait_line_used "$label" ENC_SW 20
+  clicks=0
+  for spec in "80 2 9" "80 3 10" "300 2 11" "300 3 12"; do
+    read -r edge bounce seed <<< "$spec"
+    "$drv" --label "$label" --edge-us "$edge" --bounce "$bounce" --seed "$seed" \
+      press wait 100 release > /dev/null
+    clicks=$((clicks + 1))
+    sleep 0.3
+  done
+  kill -TERM "$pid"
+  wait "$pid" || hwsim_fail "hwsim_input_events failed"
+  summary=$(tail -n 1 "$events")
+  if echo "$summary" | grep -q "\"presses\":$clicks,\"releases\":$clicks,"; then
+    hwsim_note "ok: busy $busy ms: $clicks bouncing clicks, $clicks presses"
+  else
+    hwsim_note "busy $busy ms: $clicks bouncing clicks gave $summary"
+    failures=$((failures + 1))
+  fi
+done
+[ "$failures" = 0 ] || hwsim_fail "bouncing clicks were not debounced to one press each"
+echo "button_bounce: PASS"
