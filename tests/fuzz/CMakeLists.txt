@@ -63,11 +63,7 @@ target_link_libraries(pl_image_load_fuzz PUBLIC pl_log_fuzz pl_oiio PRIVATE pl_w
 
 set(PL_FUZZ_TARGETS)
 function(pl_add_fuzzer name lib)
-  cmake_parse_arguments(arg "" "LSAN_SUPPRESSIONS" "" ${ARGN})
   set(env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
-  if(arg_LSAN_SUPPRESSIONS)
-    list(APPEND env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/${arg_LSAN_SUPPRESSIONS}")
-  endif()
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,${PL_FUZZ_SANITIZE} -fno-sanitize-recover=all
@@ -86,7 +82,8 @@ function(pl_add_fuzzer name lib)
   add_test(NAME ${name}
            COMMAND ${name} -max_total_time=${PANOLIGHT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                    -print_final_stats=1 -artifact_prefix=${artifacts}/ ${work} ${seeds})
-  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 0 ENVIRONMENT "${env}")
+  math(EXPR limit "${PANOLIGHT_FUZZ_SECONDS} + 120")
+  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT ${limit} ENVIRONMENT "${env}")
   file(GLOB regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   if(regressions)
     add_test(NAME ${name}_regressions COMMAND ${name} -timeout=10 -rss_limit_mb=2048 ${regressions})
@@ -100,5 +97,5 @@ pl_add_fuzzer(fuzz_config pl_config)
 pl_add_fuzzer(fuzz_mock_script pl_input)
 pl_add_fuzzer(fuzz_hid pl_input)
 pl_add_fuzzer(fuzz_quadrature pl_input)
-pl_add_fuzzer(fuzz_image pl_image_load LSAN_SUPPRESSIONS lsan_oiio_png.supp)
+pl_add_fuzzer(fuzz_image pl_image_load)
 add_custom_target(fuzzers DEPENDS ${PL_FUZZ_TARGETS})

@@ -25,6 +25,14 @@ const char* extension_for(const uint8_t* data, size_t size) {
 
 } // namespace
 
+// OpenImageIO 2.4's PNG reader builds a std::string in PNGInput::PngReadCallback (geterror) and
+// libpng longjmps out of that callback on a read error, so the string is never freed: 31 bytes
+// per corrupt PNG of that kind, upstream code (regressions/fuzz_image/oiio_png_text_leak.png).
+// This one leak is suppressed for this target only; the stack needs the slow unwinder to show
+// the OpenImageIO frame (Debian's libstdc++ has no frame pointers).
+extern "C" const char* __lsan_default_suppressions() { return "leak:PNGInput::PngReadCallback\n"; }
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
     // load_image sends stderr to /dev/null while OpenImageIO runs (its libraries print): keep
     // the sanitizer reports on the real stderr.
