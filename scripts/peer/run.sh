@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     --panolight) panolight="${2:?--panolight needs a path}"; shift ;;
     --image) image="${2:?--image needs a file}"; shift ;;
     --runs|--window) pass+=("$1" "${2:?$1 needs a value}"); shift ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
