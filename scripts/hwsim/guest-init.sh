@@ -2,7 +2,8 @@
 # guest-init.sh: PID 1 of the hwsim guest (packed as /init into the initramfs by setup.sh).
 # Loads the modules listed in /etc/hwsim-modules, mounts the host's root filesystem read-only
 # (virtio-9p tag "hostroot") and the host's work folder writable at the same path (tag "work",
-# path from the kernel command line's hwsim_work=), chroots into the host root, runs
+# path from the kernel command line's hwsim_work=; tag "persist" likewise at hwsim_persist=, for
+# caches), chroots into the host root, runs
 # $work/job.sh (written by run-guest.sh) and hands its exit status back through
 # $work/exit-status and a "HWSIM-EXIT=<n>" line on the serial console. Then powers off.
 /bin/busybox --install -s /bin
@@ -25,8 +26,12 @@ while read -r m; do
 done < /etc/hwsim-modules
 
 work=
+persist=
 for arg in $(cat /proc/cmdline); do
-  case "$arg" in hwsim_work=*) work=${arg#hwsim_work=} ;; esac
+  case "$arg" in
+    hwsim_work=*) work=${arg#hwsim_work=} ;;
+    hwsim_persist=*) persist=${arg#hwsim_persist=} ;;
+  esac
 done
 [ -n "$work" ] || finish 125 "no hwsim_work= on the kernel command line"
 
@@ -44,6 +49,10 @@ mount -t tmpfs tmpfs /host/run
 # Last, so that a work folder under /tmp or /run is not hidden by the tmpfs mounts above.
 mkdir -p "/host$work" 2>/dev/null
 mount -t 9p -o "$p9,cache=mmap" work "/host$work" || finish 125 "cannot mount the work folder $work"
+if [ -n "$persist" ]; then # caches that outlive the guest (run-guest.sh)
+  mkdir -p "/host$persist" 2>/dev/null
+  mount -t 9p -o "$p9,cache=mmap" persist "/host$persist" || finish 125 "cannot mount $persist"
+fi
 hostname hwsim
 
 chroot /host /bin/sh -c "cd '$work' && exec /bin/bash '$work/job.sh'" < /dev/null

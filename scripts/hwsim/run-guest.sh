@@ -46,10 +46,14 @@ if [ -z "$work" ]; then
 fi
 mkdir -p "$work"
 work=$(cd "$work" && pwd -P)
-case "$work" in *[[:space:]\'\"]*)
-  echo "run-guest.sh: error: work folder '$work' must not contain spaces or quotes" >&2; exit 2 ;;
+case "$work$cache_root" in *[[:space:]\'\"]*)
+  echo "run-guest.sh: error: '$work' and '$cache_root' must not contain spaces or quotes" >&2; exit 2 ;;
 esac
 rm -f "$work/exit-status" "$work/console.log"
+# A writable folder that outlives the guest: Mesa's shader cache. llvmpipe compiling its shaders
+# under TCG takes ~15 s of the player's first frame; from the cache it is a fraction of that.
+persist="$cache_root/persist"
+mkdir -p "$persist/mesa-shader-cache"
 
 # The job: the same directory, PATH and HWSIM_*/PANOLIGHT_* variables as here.
 {
@@ -57,6 +61,7 @@ rm -f "$work/exit-status" "$work/console.log"
   echo "# written by run-guest.sh: the command to run inside the hwsim guest"
   printf 'export PATH=%q\n' "$PATH"
   printf 'export HOME=/tmp TMPDIR=/tmp HWSIM_GUEST=1 HWSIM_WORK=%q\n' "$work"
+  printf 'export MESA_SHADER_CACHE_DIR=%q\n' "$persist/mesa-shader-cache"
   while IFS='=' read -r name _; do
     case "$name" in HWSIM_WORK|HWSIM_GUEST) ;; HWSIM_*|PANOLIGHT_*) printf 'export %s=%q\n' "$name" "${!name}" ;; esac
   done < <(env)
@@ -71,11 +76,13 @@ qemu=(qemu-system-x86_64
   -machine pc,accel=tcg -cpu "${PANOLIGHT_HWSIM_CPU:-$default_cpu}" -smp 1 -m 1G
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
-  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work"
+  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work hwsim_persist=$persist"
   -fsdev local,id=hostroot,path=/,security_model=none,readonly=on,multidevs=remap
   -device virtio-9p-pci,fsdev=hostroot,mount_tag=hostroot
   -fsdev local,id=work,path="$work",security_model=none,multidevs=remap
-  -device virtio-9p-pci,fsdev=work,mount_tag=work)
+  -device virtio-9p-pci,fsdev=work,mount_tag=work
+  -fsdev local,id=persist,path="$persist",security_model=none,multidevs=remap
+  -device virtio-9p-pci,fsdev=persist,mount_tag=persist)
 
 t0=$(date +%s.%N)
 set +e

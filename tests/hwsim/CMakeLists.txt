@@ -65,9 +65,9 @@ endif()
 function(hwsim_add_test name script)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
   add_test(NAME hwsim.${name}
-           COMMAND ${hwsim_run_guest} --timeout 240 --work ${work}
+           COMMAND ${hwsim_run_guest} --timeout 420 --work ${work}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 300
+  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
 endfunction()
 
