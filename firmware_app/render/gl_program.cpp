@@ -40,6 +40,7 @@ std::string preamble(const GlCaps& caps, bool fragment) {
     } else {
         s = "#version 100\n";
         if (fragment && caps.explicit_gradients) s += "#extension GL_EXT_shader_texture_lod : require\n";
+        if (fragment && caps.derivatives) s += "#extension GL_OES_standard_derivatives : require\n";
         s += fragment ? "#define PL_VARYING varying\n#define PL_FRAG_COLOUR gl_FragColor\n"
                       : "#define PL_VARYING varying\n#define PL_ATTRIBUTE attribute\n";
         s += "#define PL_TEX(s, c) texture2D(s, c)\n";
@@ -48,6 +49,7 @@ std::string preamble(const GlCaps& caps, bool fragment) {
         s += caps.explicit_gradients ? "#define PL_TEXGRAD(s, c, dx, dy) texture2DGradEXT(s, c, dx, dy)\n"
                                      : "#define PL_TEXGRAD(s, c, dx, dy) texture2D(s, c)\n";
     }
+    if (caps.explicit_gradients) s += "#define PL_HAVE_GRAD 1\n";
     s += "#ifdef GL_FRAGMENT_PRECISION_HIGH\nprecision highp float;\n#else\nprecision mediump float;\n#endif\n";
     if (!fragment) s += "precision highp float;\n";
     if (fragment && caps.gles_major >= 3) s += "out vec4 pl_frag_colour;\n";
@@ -93,8 +95,13 @@ GlCaps query_gl_caps() {
     caps.npot_full = (caps.gles_major >= 3 || has_gl_extension("GL_OES_texture_npot")) && !disabled("npot");
     caps.explicit_gradients =
         (caps.gles_major >= 3 || has_gl_extension("GL_EXT_shader_texture_lod")) && !disabled("grad");
-    PL_DEBUG("GL caps: %s (%s), max texture %d, npot %d, explicit gradients %d", caps.version.c_str(),
-             caps.renderer.c_str(), caps.max_texture_size, int(caps.npot_full), int(caps.explicit_gradients));
+    caps.derivatives =
+        (caps.gles_major >= 3 || has_gl_extension("GL_OES_standard_derivatives")) && !disabled("derivatives");
+    if (const char* en = std::getenv("PANOLIGHT_GL_ENABLE"); en && std::string(en).find("implicit-mipmaps") != std::string::npos)
+        caps.implicit_mipmaps = caps.derivatives && !caps.explicit_gradients;
+    PL_DEBUG("GL caps: %s (%s), max texture %d, npot %d, explicit gradients %d, derivatives %d", caps.version.c_str(),
+             caps.renderer.c_str(), caps.max_texture_size, int(caps.npot_full), int(caps.explicit_gradients),
+             int(caps.derivatives));
     return caps;
 }
 

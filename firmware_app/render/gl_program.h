@@ -14,6 +14,11 @@ struct GlCaps {
     int max_fragment_uniform_vectors = 16;
     bool npot_full = false;          // NPOT textures may repeat and mipmap (GLES 3 or OES_texture_npot)
     bool explicit_gradients = false; // textureGrad (GLES 3) or texture2DGradEXT (EXT_shader_texture_lod)
+    bool derivatives = false;        // dFdx/fwidth (GLES 3 or OES_standard_derivatives)
+    // Mipmaps without explicit gradients through implicit derivatives (view.frag.glsl's
+    // PL_IMPLICIT_SEAM). Off unless $PANOLIGHT_GL_ENABLE=implicit-mipmaps: on llvmpipe its
+    // magnified samples are 6/255 off the reference where the gradient path is 1/255.
+    bool implicit_mipmaps = false;
     std::string version;
     std::string renderer;
 };

@@ -65,6 +65,11 @@ bool PanoramaRenderer::draw(unsigned fb, int width, int height, const Camera& ca
     return view_.draw(pano_, frame_, cam, fb, width, height, light, options_.composite, error);
 }
 
+const char* PanoramaRenderer::sampling_path() const {
+    if (!pano_.mipmapped) return "bilinear";
+    return caps_.explicit_gradients ? "gradients" : "implicit";
+}
+
 bool parse_size(const std::string& s, int* w, int* h) {
     const size_t x = s.find('x');
     if (x == std::string::npos) return false;

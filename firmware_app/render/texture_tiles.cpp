@@ -86,9 +86,13 @@ bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, Panor
         tile.tex_width = core.w + 2 * plan.border;
         tile.tex_height = core.h + top + bottom;
         const bool pot = is_pot(tile.tex_width) && is_pot(tile.tex_height);
-        // Mipmaps need NPOT support (or a POT tile) and explicit gradients in the shader: with
-        // implicit derivatives the azimuth wrap would pick the smallest mip along the seam.
-        const bool mip = caps.explicit_gradients && (caps.npot_full || pot);
+        // Mipmaps need NPOT support (or a POT tile) and a shader that keeps the azimuth wrap out
+        // of the LOD: explicit gradients, or (experimental, $PANOLIGHT_GL_ENABLE=implicit-mipmaps)
+        // for one GL_REPEAT texture derivatives for the seam-free choice of u. Else bilinear.
+        // (Tiles without explicit gradients stay bilinear: their per-tile implicit LOD would not
+        // match the untiled texture's.)
+        const bool seam_ok = caps.explicit_gradients || (plan.border == 0 && caps.implicit_mipmaps);
+        const bool mip = seam_ok && (caps.npot_full || pot);
         glGenTextures(1, &tile.texture);
         glBindTexture(GL_TEXTURE_2D, tile.texture);
         if (plan.border == 0) {

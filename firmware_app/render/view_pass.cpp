@@ -22,13 +22,27 @@ ViewPass::~ViewPass() {
 
 bool ViewPass::init(const GlCaps& caps, std::string* error) {
     caps_ = caps;
-    const std::vector<std::string> vs = {"fullscreen.vert.glsl"};
-    const std::vector<std::string> fs = {"projection.glsl", "view.frag.glsl"};
-    if (!photo_only_.build(caps, vs, fs, "", {"a_ndc"}, error)) return false;
-    if (!multiply_.build(caps, vs, fs, "#define PL_LIGHT 1\n", {"a_ndc"}, error)) return false;
-    if (!alpha_.build(caps, vs, fs, "#define PL_LIGHT 1\n#define PL_LIGHT_ALPHA 1\n", {"a_ndc"}, error)) return false;
     vbo_ = make_fullscreen_triangle();
+    // The program nearly every frame uses is built now, so a shader error shows at start-up.
+    if (!program(caps.implicit_mipmaps ? "#define PL_IMPLICIT_SEAM 1\n#define PL_LIGHT 1\n" : "#define PL_LIGHT 1\n")) {
+        *error = build_error_;
+        return false;
+    }
     return true;
+}
+
+const GlProgram* ViewPass::program(const std::string& defines) {
+    auto it = programs_.find(defines);
+    if (it == programs_.end()) {
+        auto p = std::make_unique<GlProgram>();
+        std::string error;
+        if (!p->build(caps_, {"fullscreen.vert.glsl"}, {"projection.glsl", "view.frag.glsl"}, defines, {"a_ndc"}, &error)) {
+            build_error_ = error;
+            p.reset();
+        }
+        it = programs_.emplace(defines, std::move(p)).first;
+    }
+    return it->second.get();
 }
 
 std::vector<int> visible_tiles(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays) {
@@ -98,7 +112,20 @@ std::vector<int> visible_tiles(const PanoramaTexture& pano, const PanoramaFrame&
 bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb,
                     int width, int height, const LightLayer* light, const CompositeOptions& composite,
                     std::string* error) {
-    const GlProgram& prog = !light ? photo_only_ : composite.mode == Composite::alpha ? alpha_ : multiply_;
+    std::string defines;
+    // Explicit gradients where the GPU has them (exact LOD, pole anisotropy cap, tiles equal to
+    // untiled); else bilinear, or (experimental) implicit derivatives with the seam-free u choice.
+    if (caps_.implicit_mipmaps && pano.border == 0 && pano.tiles.size() == 1)
+        defines += "#define PL_IMPLICIT_SEAM 1\n";
+    if (frame.projection == Projection::equirectangular) defines += "#define PL_POLES 1\n";
+    if (light) defines += "#define PL_LIGHT 1\n";
+    if (light && composite.mode == Composite::alpha) defines += "#define PL_LIGHT_ALPHA 1\n";
+    const GlProgram* program_ptr = program(defines);
+    if (!program_ptr) {
+        *error = build_error_;
+        return false;
+    }
+    const GlProgram& prog = *program_ptr;
     const CameraRays rays = camera_rays(camera, double(width) / double(height));
     glBindFramebuffer(GL_FRAMEBUFFER, fb);
     glViewport(0, 0, width, height);

@@ -2,6 +2,8 @@
 // camera ray -> panorama texel, explicit-gradient mip sampling (no seam at the azimuth wrap),
 // and the light map composited over the photo.
 #pragma once
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 #include <glm/glm.hpp>
@@ -44,8 +46,11 @@ public:
     int tiles_drawn() const { return tiles_drawn_; }
 
 private:
+    // The program for these #defines, built on first use (null and build_error_ on failure).
+    const GlProgram* program(const std::string& defines);
     GlCaps caps_;
-    GlProgram photo_only_, multiply_, alpha_;
+    std::map<std::string, std::unique_ptr<GlProgram>> programs_;
+    std::string build_error_;
     unsigned vbo_ = 0;
     int tiles_drawn_ = 0;
 };

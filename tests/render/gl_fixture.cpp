@@ -102,6 +102,11 @@ int max_difference(const Image& a, const Image& b) {
     return m;
 }
 
+namespace {
+std::string g_sampling_path;
+}
+std::string last_sampling_path() { return g_sampling_path; }
+
 Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camera, int width, int height,
               int max_texture_size, bool clamp_view) {
     Image out;
@@ -114,6 +119,7 @@ Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camer
     std::string error;
     EXPECT_TRUE(r.init(ro, &error)) << error;
     EXPECT_TRUE(r.load_panorama(pano, frame, &error)) << error;
+    g_sampling_path = r.sampling_path();
     // A target of its own, so any size works whatever the display's size.
     GLuint tex = 0, fbo = 0;
     glGenTextures(1, &tex);

@@ -30,6 +30,9 @@ Image reference_view(const Image& pano, const PanoramaFrame& frame, const Camera
 // Largest per-channel RGB difference.
 int max_difference(const Image& a, const Image& b);
 
+// The sampling path the last gl_view used (PanoramaRenderer::sampling_path()).
+std::string last_sampling_path();
+
 // Renders `pano` through the PanoramaRenderer into a fresh FBO of width x height.
 Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camera, int width, int height,
               int max_texture_size = 0, bool clamp_view = true);
