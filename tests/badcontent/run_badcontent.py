@@ -44,6 +44,7 @@ def error_lines(stdout, stderr):
 
 def check(panolight, row, tmp, show):
     name, command, want_rc, want_text = row
+    want_text = want_text.replace("{files}", FILES)
     path = os.path.join(FILES, name)
     args = COMMANDS[command].format(file=path, out=os.path.join(tmp, "out.png"),
                                     good_config=os.path.join(HERE, "good_config.toml"))
