@@ -18,7 +18,7 @@ struct QuadVertex {
     glm::dvec2 px;          // panorama pixel position
     glm::dvec2 window_uv;   // where the light ray through this point crosses the window, in the
                             // window's own [0,1]^2 frame (for the alpha / mullion texture)
-    double irradiance;      // cosine of incidence (sun), cos / d^2 relative to the window (point)
+    double irradiance;      // cosine of incidence (sun); cos / d^2 with d in metres (point: the cosine at 1 m)
 };
 
 // A quad with corners in order (two triangles 0-1-2, 0-2-3). A triangle repeats a corner.
