@@ -36,6 +36,16 @@ if(NOT CLI11_FOUND)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO config names /usr/include/opencv4 among its include folders although
+# libopenimageio-dev does not need OpenCV; CMake rejects a missing include folder. Drop it.
+get_target_property(pl_oiio_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(pl_oiio_existing)
+foreach(d IN LISTS pl_oiio_dirs)
+  if(EXISTS "${d}")
+    list(APPEND pl_oiio_existing "${d}")
+  endif()
+endforeach()
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${pl_oiio_existing}")
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLESV2 REQUIRED IMPORTED_TARGET glesv2)
 

@@ -79,7 +79,7 @@ def main():
     last = soak[-1]
     results += [("soak_frames", len(soak)), ("soak_rss_kb_after_warmup", warm["rss_kb"]),
                 ("soak_rss_kb_end", last["rss_kb"]), ("soak_rss_growth_kb", last["rss_kb"] - warm["rss_kb"]),
-                ("soak_gl_name_probe_warm", warm["gl_name_probe"]), ("soak_gl_name_probe_end", last["gl_name_probe"])]
+                ("soak_gl_live_objects_warm", warm["gl_live_objects"]), ("soak_gl_live_objects_end", last["gl_live_objects"])]
 
     # Startup: exec to first present, bundled room, median of 3 (1 in --quick).
     starts = []

@@ -144,7 +144,7 @@ CommandRun setup_render(CLI::App& sub) {
     sub.add_option("--method", a->method, "Light map method: paper, quads (default), exact");
     sub.add_option("--display", a->display, "headless (default), x11, kms or auto");
     sub.add_option("--composite", a->composite, "multiply (default: photo * (1 + gain * light)) or alpha");
-    sub.add_option("--light-gain", a->gain, "Light gain (default 1.5)");
+    sub.add_option("--light-gain", a->gain, "Light gain (default 2.5)");
     sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
     sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
     sub.add_option("--lightmap-size", a->lightmap_size, "Light map WxH (default: panorama width up to 4096)");

@@ -43,11 +43,13 @@ bool frame_renderer_screenshot(const Display& display, const std::string& path, 
     return save_png(path, display.width(), display.height(), 4, rgba.data(), error);
 }
 
-unsigned frame_renderer_gl_name_probe() {
-    GLuint name = 0;
-    glGenTextures(1, &name);
-    glDeleteTextures(1, &name);
-    return name;
+int frame_renderer_gl_live_objects() {
+    int live = 0;
+    for (GLuint name = 1; name <= 4096; ++name) {
+        live += glIsTexture(name) + glIsBuffer(name) + glIsFramebuffer(name) + glIsRenderbuffer(name) +
+                glIsProgram(name) + glIsShader(name);
+    }
+    return live;
 }
 
 } // namespace pl

@@ -24,8 +24,9 @@ bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double ya
 // Reads the display's framebuffer back and writes a PNG (row 0 at the top).
 bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error);
 
-// Generates and deletes one texture name. GL hands out the lowest free name, so this stays
-// flat over a soak run unless GL objects leak.
-unsigned frame_renderer_gl_name_probe();
+// Live GL objects (textures, buffers, framebuffers, renderbuffers, programs, shaders) among
+// the first 4096 names of each kind: flat over a soak run unless GL objects leak. (Mesa does
+// not reuse deleted names, so counting live ones is the honest test.)
+int frame_renderer_gl_live_objects();
 
 } // namespace pl

@@ -156,7 +156,6 @@ int run_player(const RunOptions& o) {
     dopt.drm_device = o.config.display.drm_device;
     dopt.drm_connector = o.config.display.drm_connector;
     dopt.mode = o.config.display.drm_mode;
-    const int64_t start_real_ns = monotonic_now_ns();
     std::unique_ptr<Display> display = open_display(dopt, &error);
     if (!display) {
         PL_ERROR("display: %s", error.c_str());
@@ -171,8 +170,9 @@ int run_player(const RunOptions& o) {
     }
 
     // The run clock: CLOCK_MONOTONIC, or simulated time advancing 1/HZ per frame. Input events
-    // carry run-clock time: the mock's script time 0 is the run clock's start.
-    const int64_t clock_origin_ns = start_real_ns;
+    // carry run-clock time: the mock's script time 0 is the run clock's start, which is when the
+    // player is ready to draw (start-up is not part of `t`, `--duration` or a script's timing).
+    const int64_t clock_origin_ns = monotonic_now_ns();
     int64_t sim_ns = clock_origin_ns;
     auto run_now = [&]() { return fixed_hz > 0 ? sim_ns : monotonic_now_ns(); };
 
@@ -202,7 +202,7 @@ int run_player(const RunOptions& o) {
     const int64_t headless_every = std::max<int64_t>(1, fixed_hz > 0 ? std::llround(fixed_hz) : 60);
     std::vector<InputEvent> events, pending;
     int64_t frame = 0;
-    int64_t next_frame_real_ns = start_real_ns;
+    int64_t next_frame_real_ns = clock_origin_ns;
     bool stop = false, first_present = true;
     int64_t script_done_at = -1;
     int64_t rss_kb = 0, gl_probe = 0;
@@ -307,8 +307,6 @@ int run_player(const RunOptions& o) {
             if (!frame_renderer_screenshot(*display, o.headless_out + name, &error))
                 PL_ERROR("frame: %s", error.c_str());
         }
-        const double render_ms = static_cast<double>(monotonic_now_ns() - frame_start_real) / 1e6;
-
         // 6. Present. The watchdog is fed only after a frame was actually presented.
         if (!display->present(&error)) {
             PL_ERROR("present: %s", error.c_str());
@@ -316,6 +314,9 @@ int run_player(const RunOptions& o) {
             break;
         }
         const int64_t present_real = monotonic_now_ns();
+        // Up to the end of present(): headless finishes the GL work there (glFinish), so this
+        // is the frame's whole cost; on KMS it ends when the flip is queued.
+        const double render_ms = static_cast<double>(present_real - frame_start_real) / 1e6;
         if (first_present) {
             PL_INFO("first frame presented %.1f ms after process start",
                     static_cast<double>(present_real - g_process_start_ns) / 1e6);
@@ -355,10 +356,10 @@ int run_player(const RunOptions& o) {
                 health[i] = h;
             }
             rss_kb = resident_kb();
-            gl_probe = frame_renderer_gl_name_probe();
+            gl_probe = frame_renderer_gl_live_objects();
         }
         rec.rss_kb = rss_kb;
-        rec.gl_name_probe = gl_probe;
+        rec.gl_live_objects = gl_probe;
         trace_write(&trace, rec);
 
         ++frame;

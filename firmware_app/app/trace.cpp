@@ -44,8 +44,8 @@ std::string trace_line(const TraceRecord& r) {
     s += ",";
     put_number(&s, "view_yaw_deg", r.view_yaw_deg, 3);
     s += r.input_connected ? ",\"input_connected\":true" : ",\"input_connected\":false";
-    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_name_probe\":%lld}", static_cast<long long>(r.rss_kb),
-             static_cast<long long>(r.gl_name_probe));
+    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld}", static_cast<long long>(r.rss_kb),
+             static_cast<long long>(r.gl_live_objects));
     s += buf;
     return s;
 }

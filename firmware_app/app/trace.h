@@ -18,12 +18,12 @@ struct TraceRecord {
     int64_t detents = 0;
     int events = 0;
     double recompute_us = 0.0;      // 0 when the highlight was not recomputed this frame
-    double render_ms = 0.0;
+    double render_ms = 0.0;         // frame start to the end of present()
     double latency_ms = -1.0;       // < 0: no event consumed this frame (written as null)
     double view_yaw_deg = 0.0;
     bool input_connected = true;
     int64_t rss_kb = 0;             // resident memory (sampled every 30 frames)
-    int64_t gl_name_probe = 0;      // a fresh GL texture name: grows only if GL objects leak
+    int64_t gl_live_objects = 0;    // live GL objects (sampled every 30 frames): flat unless they leak
 };
 
 struct TraceWriter {
