@@ -118,9 +118,16 @@ def stability(d):
             xi = xs.index(r["x"])
             yi = methods.index(r["method"])
             colour, marker = CLASS_STYLE.get(r["class"], ("grey", "."))
-            label = r["class"] if r["class"] not in seen else None
-            seen.add(r["class"])
-            ax.scatter([xi], [yi], c=colour, marker=marker, s=90, label=label)
+            cls = r["class"]
+            empty = cls == "ok" and int(r["truth_lit"]) == 0
+            if empty:
+                cls = "ok (nothing lit, none drawn)"
+            label = cls if cls not in seen else None
+            seen.add(cls)
+            if empty:
+                ax.scatter([xi], [yi], facecolors="none", edgecolors=colour, marker=marker, s=90, label=label)
+            else:
+                ax.scatter([xi], [yi], c=colour, marker=marker, s=90, label=label)
             if r["class"] == "ok" and float(r["error"]) > 0.01:
                 ax.annotate(f"{float(r['error']):.2f}", (xi, yi), fontsize=7, xytext=(5, 4),
                             textcoords="offset points")
