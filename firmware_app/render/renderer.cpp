@@ -34,8 +34,10 @@ bool PanoramaRenderer::load_scene(const Scene& scene, std::string* error) {
 }
 
 bool PanoramaRenderer::set_light(const std::optional<Light>& light, std::string* error) {
-    light_on_ = false;
-    if (!light) return true;
+    if (!light) {
+        light_on_ = false;
+        return true;
+    }
     if (!scene_) {
         *error = "a light needs a scene (the room and its windows)";
         return false;

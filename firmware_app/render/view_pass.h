@@ -26,9 +26,9 @@ struct LightLayer {
 enum class Composite { multiply, alpha };
 struct CompositeOptions {
     Composite mode = Composite::multiply;
-    // multiply: photo * (1 + gain * light) in linear light. 1.5: a wall facing the sun reads 2.5x
-    // brighter than under the room's own light, bright but short of clipping mid-tone paint.
-    double gain = 1.5;
+    // multiply: photo * (1 + gain * light) in linear light. 2.5: a wall facing the sun gets 3.5x
+    // the room's own light (x1.77 in encoded value): a clear sun patch that clips only pale paint.
+    double gain = 2.5;
     glm::dvec3 colour{1.0, 0.96, 0.88}; // alpha: the sunlight colour blended in at alpha = gain * light
 };
 

@@ -1,15 +1,17 @@
 # Renderer tests (label gl): view sampling and golden views against a CPU reference, tiles, image
 # loading, light-map masks against the geometry's oracle and the POV-Ray truth masks. The same
-# GL tests run again under MESA_GLES_VERSION_OVERRIDE=2.0 (label gles2: GLSL ES 1.00 path) and
-# with explicit gradients and NPOT switched off (label gles2: the Raspberry Pi 3 class path).
+# GL tests run again under MESA_GLES_VERSION_OVERRIDE=2.0 (label gles2: a GLES 2.0 context, GLSL
+# ES 1.00) and with GLES 3, explicit gradients, derivatives and NPOT switched off (label gles2:
+# the Raspberry Pi 3 class path: bordered textures, no mipmaps).
 add_executable(render_tests gl_fixture.cpp test_view.cpp test_tiles.cpp test_image_load.cpp test_lightmap.cpp)
 target_compile_definitions(render_tests PRIVATE PANOLIGHT_TRUTH_DIR="${PANOLIGHT_TRUTH_DIR}")
 target_link_libraries(render_tests PRIVATE pl_render pl_display pl_geometry pl_oiio GTest::gtest_main pl_warnings)
 gtest_discover_tests(render_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(render_tests TEST_PREFIX "gles2." PROPERTIES LABELS "gl;gles2"
+# (gtest_discover_tests passes PROPERTIES through as a flat list: one label and one variable each.)
+gtest_discover_tests(render_tests TEST_PREFIX "gles2." PROPERTIES LABELS gles2
   ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=2.0" DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(render_tests TEST_PREFIX "gles2_minimal." PROPERTIES LABELS "gl;gles2"
-  ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=2.0;PANOLIGHT_GL_DISABLE=grad,npot" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(render_tests TEST_PREFIX "gles2_minimal." PROPERTIES LABELS gles2
+  ENVIRONMENT "PANOLIGHT_GL_DISABLE=gles3,grad,npot,derivatives" DISCOVERY_TIMEOUT 60)
 
 # Bad images through the command line: exit 1 and one line naming the file.
 add_test(NAME render.bad_images_cli
