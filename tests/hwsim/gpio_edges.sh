@@ -14,10 +14,12 @@ label=panolight-sim
 hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
 "$drv" --label "$label" rest > /dev/null # A=B=1 (rest 11), button released (high)
 
-edges="$work/edges.txt"
+# gpiomon writes to tmpfs: a line-buffered write per edge over 9p is slow enough under load that
+# gpiomon falls behind and the 16-event kernel queue overflows. Copied to the work folder at exit.
+edges=/tmp/gpio-edges.txt
 gpiomon -b -F '%o %e %s %n' "$label" 0 1 2 > "$edges" &
 monitor=$!
-trap 'kill "$monitor" 2>/dev/null || true' EXIT
+trap 'kill "$monitor" 2>/dev/null || true; cp "$edges" "$work/edges.txt" 2>/dev/null || true' EXIT
 hwsim_wait_line_used "$label" ENC_A 10
 
 total_edges=0
@@ -70,7 +72,7 @@ drive --edge-us 80 turn -7
 expect 3 0 0 "7 detents counter-clockwise"
 drive --edge-us 80 click
 expect 3 1 1 "a click"
-drive --edge-us 60 --bounce 3 --seed 7 --detent-ms 5 turn 24 turn -30
+drive --edge-us 60 --bounce 3 --seed 7 --detent-ms 20 turn 24 turn -30
 expect -3 1 1 "24 + 30 detents with contact bounce"
 drive --edge-us 60 --bounce 2 --seed 9 press wait 50 release
 expect -3 2 2 "a bouncing click"
