@@ -135,6 +135,12 @@ std::string fmt(double v) {
 
 std::string fmt(int64_t v) { return std::to_string(v); }
 
+std::string fmt_exact(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.12g", v);
+    return b;
+}
+
 bool load_mask(const std::string& path, std::vector<unsigned char>* mask, int* width, int* height,
                std::string* error) {
     Image img;

@@ -59,6 +59,7 @@ private:
 };
 std::string fmt(double v);           // %.6g; "nan" / "inf" spelled out
 std::string fmt(int64_t v);
+std::string fmt_exact(double v);     // %.12g, for swept values such as 90 + 1e-9
 inline std::string fmt(int v) { return fmt(int64_t(v)); }
 
 // Reads the first channel of an 8-bit image (truth mask.png) as 0/255.

@@ -158,7 +158,7 @@ bool run_stability(const SuiteOptions& o, std::string* error) {
                 mask = status == "nan" ? std::vector<unsigned char>(truth.size(), 0) : rasterize_highlight(hl, width, h);
             }
             const MaskScore sc = score_mask(truth, mask, width, h);
-            csv.row({p.sweep, fmt(p.x), p.projection == Projection::cylindrical ? "cylindrical" : "equirectangular",
+            csv.row({p.sweep, fmt_exact(p.x), p.projection == Projection::cylindrical ? "cylindrical" : "equirectangular",
                      fmt(width), fmt(h), m.name, fmt(quads), status, classify(status, sc), fmt(sc.iou),
                      fmt(1.0 - sc.iou), fmt(sc.max_distance), fmt(sc.truth_lit), fmt(sc.predicted_lit)});
         }
@@ -193,7 +193,7 @@ bool run_precision(const SuiteOptions& o, std::string* error) {
             const std::vector<unsigned char> truth = oracle_mask(s, p.light, width, h);
             auto row = [&](const char* method, const char* precision, const std::vector<unsigned char>& mask) {
                 const MaskScore sc = score_mask(truth, mask, width, h);
-                csv.row({p.sweep, fmt(p.x), fmt(width), fmt(h), method, precision, fmt(sc.iou), fmt(1.0 - sc.iou),
+                csv.row({p.sweep, fmt_exact(p.x), fmt(width), fmt(h), method, precision, fmt(sc.iou), fmt(1.0 - sc.iou),
                          fmt(sc.max_distance), fmt(sc.wrong), fmt(sc.truth_lit)});
             };
             const Scene fs = float_scene(s);
