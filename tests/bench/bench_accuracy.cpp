@@ -119,6 +119,7 @@ bool run_accuracy(const SuiteOptions& o, std::string* error) {
         cam.pitch_deg = -10;
         cam = clamp_camera(b.scene.panorama.frame, cam, double(fw) / fh);
         const Light light = b.scene.light;
+        DistanceCache cache;
         std::fprintf(stderr, "accuracy: %s (%dx%d)\n", b.name.c_str(), b.width, b.height);
         for (const MethodPoint& m : points) {
             const Highlight h = compute_highlight(b.scene, light, m.method, b.width, b.height, m.tess);
@@ -143,7 +144,7 @@ bool run_accuracy(const SuiteOptions& o, std::string* error) {
                 *error = "light map mask read back with " + std::to_string(channels) + " channels";
                 return false;
             }
-            const MaskScore s = score_mask(b.truth, mask, b.width, b.height);
+            const MaskScore s = score_mask(b.truth, mask, b.width, b.height, &cache);
             lo.mask = false;
             const double lightmap_us = median_us(
                 [&] {

@@ -19,7 +19,7 @@ std::vector<int> chessboard_distance(const std::vector<unsigned char>& mask, uns
         }
     if (!any) return d;
     auto at = [&](int i, int j) -> int& {
-        i = (i % width + width) % width;
+        i = i < 0 ? i + width : (i >= width ? i - width : i);
         return d[size_t(j) * size_t(width) + size_t(i)];
     };
     // Two-pass chamfer with unit weights on all eight neighbours is the exact chessboard
@@ -53,7 +53,10 @@ std::vector<int> chessboard_distance(const std::vector<unsigned char>& mask, uns
 }
 
 MaskScore score_mask(const std::vector<unsigned char>& truth, const std::vector<unsigned char>& predicted, int width,
-                     int height) {
+                     int height, DistanceCache* cache) {
+    DistanceCache local;
+    if (!cache) cache = &local;
+    if (cache->truth != &truth) *cache = DistanceCache{&truth, {}, {}};
     MaskScore s;
     int64_t both = 0, either = 0;
     bool wrong_lit = false, wrong_unlit = false; // predicted lit where truly unlit / the reverse
@@ -70,9 +73,10 @@ MaskScore score_mask(const std::vector<unsigned char>& truth, const std::vector<
     }
     s.iou = either == 0 ? 1.0 : double(both) / double(either);
     if (s.wrong == 0) return s;
-    std::vector<int> to_lit, to_unlit;
-    if (wrong_lit) to_lit = chessboard_distance(truth, 255, width, height, width);
-    if (wrong_unlit) to_unlit = chessboard_distance(truth, 0, width, height, width);
+    if (wrong_lit && cache->to_lit.empty()) cache->to_lit = chessboard_distance(truth, 255, width, height, width);
+    if (wrong_unlit && cache->to_unlit.empty()) cache->to_unlit = chessboard_distance(truth, 0, width, height, width);
+    const std::vector<int>& to_lit = cache->to_lit;
+    const std::vector<int>& to_unlit = cache->to_unlit;
     for (size_t k = 0; k < truth.size(); ++k) {
         const bool t = truth[k] != 0, p = predicted[k] != 0;
         if (t == p) continue;

@@ -29,8 +29,14 @@ struct MaskScore {
                                // texel of the other class; `width` when that class is empty
     int64_t truth_lit = 0, predicted_lit = 0;
 };
+// The truth's distance maps, kept between calls that score several predictions against the
+// same truth (computed on first need; a different truth object resets them).
+struct DistanceCache {
+    const std::vector<unsigned char>* truth = nullptr;
+    std::vector<int> to_lit, to_unlit;
+};
 MaskScore score_mask(const std::vector<unsigned char>& truth, const std::vector<unsigned char>& predicted, int width,
-                     int height);
+                     int height, DistanceCache* cache = nullptr);
 
 // Chessboard distance of every texel to the nearest texel where `is_target` holds (wrapping
 // horizontally, clamped vertically); `cap` where there is none.

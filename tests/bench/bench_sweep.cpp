@@ -145,6 +145,7 @@ bool run_stability(const SuiteOptions& o, std::string* error) {
         const Scene s = sweep_scene(p.projection);
         const int h = sweep_height(p.projection, width);
         const std::vector<unsigned char> truth = oracle_mask(s, p.light, width, h);
+        DistanceCache cache;
         for (const M& m : methods) {
             std::vector<unsigned char> mask;
             std::string status = "ok";
@@ -157,7 +158,7 @@ bool run_stability(const SuiteOptions& o, std::string* error) {
                 quads = hl.quad_count();
                 mask = status == "nan" ? std::vector<unsigned char>(truth.size(), 0) : rasterize_highlight(hl, width, h);
             }
-            const MaskScore sc = score_mask(truth, mask, width, h);
+            const MaskScore sc = score_mask(truth, mask, width, h, &cache);
             csv.row({p.sweep, fmt_exact(p.x), p.projection == Projection::cylindrical ? "cylindrical" : "equirectangular",
                      fmt(width), fmt(h), m.name, fmt(quads), status, classify(status, sc), fmt(sc.iou),
                      fmt(1.0 - sc.iou), fmt(sc.max_distance), fmt(sc.truth_lit), fmt(sc.predicted_lit)});
@@ -191,8 +192,9 @@ bool run_precision(const SuiteOptions& o, std::string* error) {
             const int h = sweep_height(p.projection, width);
             std::fprintf(stderr, "precision: %s %g at %dx%d\n", p.sweep.c_str(), p.x, width, h);
             const std::vector<unsigned char> truth = oracle_mask(s, p.light, width, h);
+            DistanceCache cache;
             auto row = [&](const char* method, const char* precision, const std::vector<unsigned char>& mask) {
-                const MaskScore sc = score_mask(truth, mask, width, h);
+                const MaskScore sc = score_mask(truth, mask, width, h, &cache);
                 csv.row({p.sweep, fmt_exact(p.x), fmt(width), fmt(h), method, precision, fmt(sc.iou), fmt(1.0 - sc.iou),
                          fmt(sc.max_distance), fmt(sc.wrong), fmt(sc.truth_lit)});
             };
