@@ -30,7 +30,7 @@ if [ "$quick" = 0 ]; then
   if grep -q 'PANOLIGHT_FUZZ' CMakeLists.txt && [ -d tests/fuzz ]; then
     echo "== fuzz build"
     cmake --preset fuzz
-    cmake --build --preset fuzz -j"$jobs"
+    cmake --build --preset fuzz -j"$jobs" --target fuzzers
     ctest --preset fuzz || status=1
   fi
 fi
