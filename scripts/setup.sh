@@ -23,7 +23,7 @@ packages=(
   libopenimageio-dev openimageio-tools libglm-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgpiod-dev gpiod libhidapi-dev libevdev-dev libudev-dev libsystemd-dev libx11-dev
-  xvfb xauth x11-apps imagemagick python3 python3-numpy python3-pil systemd dpkg-dev file
+  xvfb xauth x11-apps imagemagick python3 python3-numpy python3-pil python3-matplotlib systemd dpkg-dev file
 )
 missing=()
 for p in "${packages[@]}"; do
