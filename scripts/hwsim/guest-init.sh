@@ -27,10 +27,12 @@ done < /etc/hwsim-modules
 
 work=
 persist=
+tree=
 for arg in $(cat /proc/cmdline); do
   case "$arg" in
     hwsim_work=*) work=${arg#hwsim_work=} ;;
     hwsim_persist=*) persist=${arg#hwsim_persist=} ;;
+    hwsim_tree=*) tree=${arg#hwsim_tree=} ;;
   esac
 done
 [ -n "$work" ] || finish 125 "no hwsim_work= on the kernel command line"
@@ -46,7 +48,13 @@ mount -t devpts devpts /host/dev/pts
 mount -t tmpfs tmpfs /host/dev/shm
 mount -t tmpfs tmpfs /host/tmp
 mount -t tmpfs tmpfs /host/run
-# Last, so that a work folder under /tmp or /run is not hidden by the tmpfs mounts above.
+# A source tree under /tmp or /run is hidden by the tmpfs mounts above: share it again.
+case "$tree" in
+  /tmp/*|/run/*)
+    mkdir -p "/host$tree" 2>/dev/null
+    mount -t 9p -o "$p9,ro,cache=loose" tree "/host$tree" || finish 125 "cannot mount the source tree $tree" ;;
+esac
+# Last, so that a work folder under /tmp or /run is not hidden by the mounts above.
 mkdir -p "/host$work" 2>/dev/null
 mount -t 9p -o "$p9,cache=mmap" work "/host$work" || finish 125 "cannot mount the work folder $work"
 if [ -n "$persist" ]; then # caches that outlive the guest (run-guest.sh)

@@ -46,7 +46,7 @@ if [ -z "$work" ]; then
 fi
 mkdir -p "$work"
 work=$(cd "$work" && pwd -P)
-case "$work$cache_root" in *[[:space:]\'\"]*)
+case "$work$cache_root$(cd "$(dirname "$0")/../.." && pwd -P)" in *[[:space:]\'\"]*)
   echo "run-guest.sh: error: '$work' and '$cache_root' must not contain spaces or quotes" >&2; exit 2 ;;
 esac
 rm -f "$work/exit-status" "$work/console.log"
@@ -54,6 +54,10 @@ rm -f "$work/exit-status" "$work/console.log"
 # under TCG takes ~15 s of the player's first frame; from the cache it is a fraction of that.
 persist="$cache_root/persist"
 mkdir -p "$persist/mesa-shader-cache"
+
+# The source tree (with its build folder): the guest mounts tmpfs over /tmp and /run, so a tree
+# that lives there (a CI clone under /tmp, say) is shared again on top, read-only.
+tree=$(cd "$(dirname "$0")/../.." && pwd -P)
 
 # The job: the same directory, PATH and HWSIM_*/PANOLIGHT_* variables as here.
 {
@@ -76,9 +80,11 @@ qemu=(qemu-system-x86_64
   -machine pc,accel=tcg -cpu "${PANOLIGHT_HWSIM_CPU:-$default_cpu}" -smp 1 -m 1G
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
-  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work hwsim_persist=$persist"
+  -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work hwsim_persist=$persist hwsim_tree=$tree"
   -fsdev local,id=hostroot,path=/,security_model=none,readonly=on,multidevs=remap
   -device virtio-9p-pci,fsdev=hostroot,mount_tag=hostroot
+  -fsdev local,id=tree,path="$tree",security_model=none,readonly=on,multidevs=remap
+  -device virtio-9p-pci,fsdev=tree,mount_tag=tree
   -fsdev local,id=work,path="$work",security_model=none,multidevs=remap
   -device virtio-9p-pci,fsdev=work,mount_tag=work
   -fsdev local,id=persist,path="$persist",security_model=none,multidevs=remap
