@@ -2,19 +2,6 @@
 # (content_tests, label `content`), and, when POV-Ray is installed, the generator still runs at
 # a tiny size and its sun mask still matches the analytic one (content_generator_tiny).
 
-# Debian's OpenImageIO config names /usr/include/opencv4 even without libopencv-dev installed;
-# drop include folders that do not exist so the target configures (same fix as tests/geometry).
-get_target_property(_content_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-if(_content_oiio_inc)
-  set(_content_oiio_ok "")
-  foreach(_d ${_content_oiio_inc})
-    if(EXISTS "${_d}" OR _d MATCHES "^\\$<")
-      list(APPEND _content_oiio_ok "${_d}")
-    endif()
-  endforeach()
-  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_content_oiio_ok}")
-endif()
-
 add_executable(content_tests test_brick_room.cpp)
 target_compile_definitions(content_tests PRIVATE PANOLIGHT_CONTENT_DIR="${PANOLIGHT_CONTENT_DIR}")
 target_link_libraries(content_tests PRIVATE tomlplusplus::tomlplusplus OpenImageIO::OpenImageIO

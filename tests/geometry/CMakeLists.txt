@@ -1,17 +1,5 @@
 # Geometry tests: projection, scene loader, beams and oracle against the POV-Ray truth masks,
 # the paper and quads methods, the rasterizer; and the bench_geometry benchmark.
-# Debian's OpenImageIO config names /usr/include/opencv4 even without libopencv-dev installed;
-# drop include folders that do not exist so the test target configures.
-get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-if(_oiio_inc)
-  set(_oiio_inc_ok "")
-  foreach(_d ${_oiio_inc})
-    if(EXISTS "${_d}" OR _d MATCHES "^\\$<")
-      list(APPEND _oiio_inc_ok "${_d}")
-    endif()
-  endforeach()
-  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc_ok}")
-endif()
 
 # Mask comparison and the truth folder's location (no image I/O: the plain unit tests start fast).
 add_library(pl_geometry_testutil STATIC truth.cpp)
