@@ -1,6 +1,7 @@
 // config.cpp: reads panolight.toml with toml++ and checks every key against a fixed schema,
 // collecting all problems with their source lines instead of stopping at the first one.
 #include "app/config.h"
+#include "app/log.h" // one_line
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -563,7 +564,7 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
     try {
         root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
-        r.parse_error(e.source(), std::string(e.description()));
+        r.parse_error(e.source(), one_line(e.description()));
         r.flush();
         return false;
     }

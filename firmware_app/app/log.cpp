@@ -26,4 +26,15 @@ void log_msg(LogLevel level, const char* fmt, ...) {
     else
         fprintf(stderr, "panolight: %s: %s\n", names[static_cast<int>(level)], buf);
 }
+std::string one_line(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (char c : text) {
+        if (c == '\n') out += "\\n";
+        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += '?';
+        else out += c;
+    }
+    return out;
+}
+
 } // namespace pl

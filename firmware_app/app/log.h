@@ -1,12 +1,17 @@
 // log.h: leveled logging to stderr (journald picks it up under systemd). No other sink.
 #pragma once
 #include <cstdarg>
+#include <string>
+#include <string_view>
 
 namespace pl {
 enum class LogLevel { debug = 0, info = 1, warn = 2, error = 3 };
 void set_log_level(LogLevel level);
 LogLevel log_level();
 void log_msg(LogLevel level, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+// Text from a library (a parser's description, say) made fit for a one-line message: a newline
+// becomes the two characters \n and other control characters become '?'.
+std::string one_line(std::string_view text);
 } // namespace pl
 
 #define PL_DEBUG(...) ::pl::log_msg(::pl::LogLevel::debug, __VA_ARGS__)

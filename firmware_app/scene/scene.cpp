@@ -2,6 +2,7 @@
 // Every rejection is one line "FILE:LINE: key 'a.b': reason" so a user can fix the file
 // without reading code; nothing here throws past load_scene/parse_scene.
 #include "scene/scene.h"
+#include "app/log.h" // one_line
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -347,7 +348,7 @@ bool parse_scene(const std::string& text, const std::string& path, Scene* out, s
         if (error) {
             std::ostringstream s;
             s << path << ':' << (e.source().begin.line ? e.source().begin.line : 1)
-              << ": TOML syntax error: " << e.description();
+              << ": TOML syntax error: " << one_line(e.description());
             *error = s.str();
         }
         return false;
