@@ -62,7 +62,9 @@ public:
         auto put = [](std::vector<Found>& found, std::vector<std::string>* to) {
             std::stable_sort(found.begin(), found.end(),
                              [](const Found& a, const Found& b) { return a.line < b.line; });
-            if (to) for (Found& f : found) to->push_back(std::move(f.text));
+            // One line each, whatever the file held: a multi-line TOML string quoted in a
+            // message must not split it (found by fuzz_config).
+            if (to) for (Found& f : found) to->push_back(one_line(f.text));
             found.clear();
         };
         put(errors_found_, errors_);

@@ -47,7 +47,7 @@ struct Reporter {
         if (error) {
             std::ostringstream s;
             s << file << ':' << (line ? line : 1) << ": key '" << key << "': " << reason;
-            *error = s.str();
+            *error = one_line(s.str()); // a quoted multi-line TOML string must not split it
         }
         return false;
     }
