@@ -44,6 +44,10 @@ bool fail(std::string* error, size_t at, const char* what) {
 }
 
 constexpr uint32_t kMaxArrayUsages = 65536;
+// Real knobs declare a few dozen input fields. Without these caps a 20-byte descriptor (an
+// array of 65536 usages, Report Count 4096) asks for a gigabyte (found by fuzz_hid in CI).
+constexpr size_t kMaxInputFields = 4096;
+constexpr size_t kMaxUsageEntries = 65536; // array usages over all fields
 constexpr uint32_t kMaxReportBits = 8 * 4096;
 
 } // namespace
@@ -66,6 +70,7 @@ bool parse_hid_descriptor(const uint8_t* data, size_t size, HidReportLayout* out
     std::vector<Globals> stack;
     Locals l;
     std::vector<uint32_t> collections;
+    size_t usage_entries = 0; // array usages copied into fields so far (capped below)
     size_t i = 0;
     while (i < size) {
         const size_t at = i;
@@ -191,6 +196,11 @@ bool parse_hid_descriptor(const uint8_t* data, size_t size, HidReportLayout* out
                         else if (l.have_min) f.usage = std::min(umin + k, umax);
                         else f.usage = 0;
                     }
+                    if (out->inputs.size() >= kMaxInputFields)
+                        return fail(error, at, "more than 4096 input fields");
+                    usage_entries += f.usages.size();
+                    if (usage_entries > kMaxUsageEntries)
+                        return fail(error, at, "more than 65536 array usages in all");
                     out->inputs.push_back(f);
                 }
             }
@@ -300,13 +310,20 @@ bool HidKnobDecoder::configure(const HidReportLayout& layout, HidKnobKind kind, 
         if (kind == HidKnobKind::shuttle) {
             // The ShuttleXpress jog byte is a position counter that wraps, whatever its flags say.
             dial_is_counter_ = true;
-            counter_range_ = d.relative || d.logical_min < 0 ? (1u << std::min<uint32_t>(d.bit_size, 31))
-                                                              : uint32_t(d.logical_max - d.logical_min) + 1;
+            counter_range_ = d.relative || d.logical_min < 0 ? (int64_t(1) << std::min<uint32_t>(d.bit_size, 31))
+                                                              : int64_t(d.logical_max) - d.logical_min + 1;
             any_button_presses_ = true;
         } else {
             dial_is_counter_ = !d.relative;
-            counter_range_ = uint32_t(int64_t(d.logical_max) - d.logical_min + 1);
+            counter_range_ = int64_t(d.logical_max) - d.logical_min + 1;
             press_usages_.push_back(kButton1);
+        }
+        // A counter of fewer than 2 values cannot move (and a range of 0 would divide by zero).
+        if (dial_is_counter_ && counter_range_ < 2) {
+            if (error)
+                *error = "hid descriptor: the Dial's logical range " + std::to_string(d.logical_min) + ".." +
+                         std::to_string(d.logical_max) + " is too small for a position counter";
+            return false;
         }
         int auto_units = 1;
         if (kind == HidKnobKind::radial && !dial_is_counter_ && d.logical_max >= 3600) auto_units = 100;

@@ -83,7 +83,7 @@ private:
     HidKnobKind kind_ = HidKnobKind::automatic;
     int dial_ = -1;            // index into layout_.inputs, -1 none
     bool dial_is_counter_ = false;
-    uint32_t counter_range_ = 0;
+    int64_t counter_range_ = 0; // values a wrapping counter takes (>= 2)
     std::vector<uint32_t> press_usages_;
     bool any_button_presses_ = false;
     int per_detent_ = 1;

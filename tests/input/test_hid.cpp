@@ -233,6 +233,34 @@ TEST(HidDescriptor, Errors) {
     EXPECT_NE(e.find("no Dial"), std::string::npos);
 }
 
+// Two findings of fuzz_hid: a 14-byte descriptor that asked for a gigabyte of fields, and an
+// absolute Dial whose logical range (2^32 values) wrapped to 0 and divided by zero.
+TEST(HidDescriptor, CapsFieldsAndRejectsAZeroRangeCounter) {
+    HidReportLayout l;
+    std::string e;
+    const auto huge_array = hex("05 09 19 00 2a ff ff 75 08 96 00 10 81 00");
+    EXPECT_FALSE(parse_hid_descriptor(huge_array.data(), huge_array.size(), &l, &e));
+    EXPECT_EQ(e, "hid descriptor byte 12: more than 65536 array usages in all");
+    const auto many = hex("05 09 09 01 75 01 96 00 10 81 02 81 02");
+    EXPECT_FALSE(parse_hid_descriptor(many.data(), many.size(), &l, &e));
+    EXPECT_EQ(e, "hid descriptor byte 11: more than 4096 input fields");
+
+    const auto full_range = hex("05 01 09 0e a1 01 09 37 17 00 00 00 80 27 ff ff ff 7f 75 20 95 01 81 02 c0");
+    ASSERT_TRUE(parse_hid_descriptor(full_range.data(), full_range.size(), &l, &e)) << e;
+    HidKnobDecoder dec;
+    ASSERT_TRUE(dec.configure(l, HidKnobKind::radial, 0, &e)) << e; // 2^32 values is a fine counter
+    std::vector<InputEvent> ev;
+    const uint8_t r1[] = {0xff, 0xff, 0xff, 0x7f}, r2[] = {0x02, 0x00, 0x00, 0x80};
+    dec.decode(r1, sizeof r1, 0, &ev);
+    dec.decode(r2, sizeof r2, 1, &ev);
+    EXPECT_EQ(sum_rotation(ev), 3); // INT32_MAX to INT32_MIN + 2: three steps across the wrap
+
+    const auto one_value = hex("05 01 09 0e a1 01 09 37 15 05 25 05 75 08 95 01 81 02 c0");
+    ASSERT_TRUE(parse_hid_descriptor(one_value.data(), one_value.size(), &l, &e)) << e;
+    EXPECT_FALSE(dec.configure(l, HidKnobKind::radial, 0, &e));
+    EXPECT_EQ(e, "hid descriptor: the Dial's logical range 5..5 is too small for a position counter");
+}
+
 TEST(HidDescriptor, PushPopAndExtendedUsages) {
     // Push/Pop restores report size; a 4-byte usage carries its own page.
     const auto d = hex("05 09 75 01 95 01 15 00 25 01 a4 75 08 0b 37 00 01 00 15 81 25 7f 81 06 b4 09 01 81 02");
