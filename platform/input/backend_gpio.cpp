@@ -128,9 +128,12 @@ public:
         request_ = nullptr;
         chip_ = nullptr;
     }
+    // The line's physical level (0/1; no active-low is configured), -1 if it cannot be read.
     int level(int index) const {
         if (index >= ids_.count) return -1;
-        return gpiod_line_request_get_value(request_, ids_.offset[index]) == GPIOD_LINE_VALUE_ACTIVE ? 1 : 0;
+        const gpiod_line_value v = gpiod_line_request_get_value(request_, ids_.offset[index]);
+        if (v == GPIOD_LINE_VALUE_ERROR) return -1;
+        return v == GPIOD_LINE_VALUE_ACTIVE ? 1 : 0;
     }
     // Reads every pending edge (already in kernel order). False: the device is gone.
     bool read(std::vector<LineEdge>* out, uint64_t* lost) {
@@ -254,9 +257,11 @@ public:
         if (chip_) gpiod_chip_close(chip_); // releases the requested lines too
         chip_ = nullptr;
     }
+    // The line's physical level (0/1; no active-low is configured), -1 if it cannot be read.
     int level(int index) const {
         if (index >= count_ || !lines_[index]) return -1;
-        return gpiod_line_get_value(lines_[index]) > 0 ? 1 : 0;
+        const int v = gpiod_line_get_value(lines_[index]);
+        return v < 0 ? -1 : v > 0 ? 1 : 0;
     }
     // Reads every pending edge of each line, fd by fd (ordered per line only). False: gone.
     bool read(std::vector<LineEdge>* out, uint64_t* lost) {
@@ -339,7 +344,7 @@ private:
 class GpioInput final : public InputBackend {
 public:
     GpioInput(const GpioConfig& config, const InputOptions& options, int epfd)
-        : config_(config), options_(options), epfd_(epfd), encoder_(config.encoder) {}
+        : config_(config), options_(options), epfd_(epfd), encoder_(with_button_reads(config.encoder)) {}
     ~GpioInput() override {
         lines_.close(epfd_);
         ::close(epfd_);
@@ -348,7 +353,7 @@ public:
         if (!lines_.open(config_, options_.consumer, epfd_, error)) return false;
         open_ = true;
         remember_node(monotonic_now_ns());
-        encoder_.start(lines_.level(0), lines_.level(1), lines_.level(2), monotonic_now_ns());
+        start_encoder(monotonic_now_ns());
         PL_INFO("input: gpio encoder on %s (a=%s b=%s%s%s), %d edges/detent, libgpiod %s", config_.chip.c_str(),
                 config_.a.c_str(), config_.b.c_str(), config_.sw.empty() ? "" : " sw=", config_.sw.c_str(),
                 config_.encoder.quadrature.edges_per_detent, PL_GPIOD_V2 ? "v2" : "v1");
@@ -379,7 +384,7 @@ public:
             ++reconnects_;
             PL_INFO("input: gpio encoder on %s is back", config_.chip.c_str());
             out->push_back({InputEventType::connected, 0, now_ns});
-            encoder_.start(lines_.level(0), lines_.level(1), lines_.level(2), now_ns);
+            start_encoder(now_ns);
         }
         epoll_event evs[4];
         const int n = epoll_wait(epfd_, evs, 4, 0);
@@ -395,6 +400,18 @@ public:
         else ready.swap(pending_);
         for (const LineEdge& e : ready) encoder_.edge(e.line, e.level, e.t_ns, out);
         encoder_.poll(now_ns, out);
+        // A debounce window ended: the button's level is what the line reads now, not the last
+        // edge we saw (edges get lost below us). Not while SW edges are held back by the v1
+        // merge: they belong before the read, and the next dispatch (their horizon) reads.
+        if (encoder_.button_needs_read() && !sw_pending()) {
+            const int64_t t_read = monotonic_now_ns(); // before the read: older edges are in it
+            const int sw = lines_.level(2);
+            if (sw < 0) {
+                lose(now_ns, out);
+                return;
+            }
+            encoder_.button_level(sw, t_read, out);
+        }
     }
     InputHealth health() const override {
         InputHealth h;
@@ -407,6 +424,18 @@ public:
     bool connected() const override { return open_; }
 
 private:
+    static EncoderConfig with_button_reads(EncoderConfig c) {
+        c.button_read_at_window_end = true;
+        return c;
+    }
+    void start_encoder(int64_t now_ns) {
+        // A line that cannot be read at open counts as low, as before (the first edge fixes it).
+        auto lv = [&](int k) { return std::max(lines_.level(k), 0); };
+        encoder_.start(lv(0), lv(1), lv(2), now_ns);
+    }
+    bool sw_pending() const {
+        return std::any_of(pending_.begin(), pending_.end(), [](const LineEdge& e) { return e.line == EncoderLine::sw; });
+    }
     // Kernels before 6.7 neither wake nor fail a line fd whose chip went away (a gpio-sim chip
     // taken down, an unbound driver): the loss is only seen as the chip's /dev node vanishing
     // or being reused, so that is checked every reopen interval while the device is open.

@@ -82,18 +82,17 @@ int QuadratureDecoder::feed(int ab) {
     return config_.reverse ? -detent : detent;
 }
 
-bool ButtonDebouncer::feed(bool level, int64_t t, bool* accepted) {
-    raw_ = level;
-    if (locked_) {
-        if (t < lock_until_) {
-            ++rejected_;
-            return false;
-        }
-        locked_ = false; // the timer was not polled yet: the window is over anyway
-    }
-    if (level == accepted_) return false;
+void ButtonDebouncer::reset(bool level) {
+    accepted_ = raw_ = level;
+    locked_ = false;
+    needs_read_ = false;
+    have_read_ = false;
+}
+
+bool ButtonDebouncer::accept(bool level, int64_t t, bool* accepted) {
     accepted_ = level;
     *accepted = level;
+    needs_read_ = false; // a new window: the old one's read no longer matters
     if (debounce_ns_ > 0) {
         locked_ = true;
         lock_until_ = t + debounce_ns_;
@@ -101,18 +100,51 @@ bool ButtonDebouncer::feed(bool level, int64_t t, bool* accepted) {
     return true;
 }
 
+bool ButtonDebouncer::feed(bool level, int64_t t, bool* accepted) {
+    if (have_read_ && t <= read_at_) {
+        ++rejected_; // happened before the read, which already told us where the line went
+        return false;
+    }
+    raw_ = level;
+    if (locked_) {
+        if (t < lock_until_) {
+            // Chatter: the window runs until the line has been quiet for debounce_ns, so a
+            // contact that bounces longer than one window (seen under QEMU, where the bounce
+            // of one click stretched to 7 ms) still gives one press.
+            ++rejected_;
+            lock_until_ = t + debounce_ns_;
+            return false;
+        }
+        // The timer was not polled yet: the window is over anyway. With reads, this edge is
+        // newer than the window, so it is judged against the accepted level like any edge.
+        locked_ = false;
+    }
+    if (level == accepted_) return false;
+    return accept(level, t, accepted);
+}
+
 bool ButtonDebouncer::poll(int64_t now, bool* accepted, int64_t* t_accept) {
     if (!locked_ || now < lock_until_) return false;
     locked_ = false;
+    if (read_at_window_end_) {
+        needs_read_ = true; // the last edge seen may not be the last edge there was
+        return false;
+    }
     if (raw_ == accepted_) return false;
     // The line settled on the other level during the window: take it when the window ends,
     // and hold off again in case it is still chattering.
-    accepted_ = raw_;
-    *accepted = raw_;
     *t_accept = lock_until_;
-    locked_ = true;
-    lock_until_ += debounce_ns_;
-    return true;
+    return accept(raw_, lock_until_, accepted);
+}
+
+bool ButtonDebouncer::settle(bool level, int64_t t, bool* accepted) {
+    if (!needs_read_) return false;
+    needs_read_ = false;
+    have_read_ = true;
+    read_at_ = t;
+    raw_ = level;
+    if (level == accepted_) return false;
+    return accept(level, t, accepted);
 }
 
 void ButtonTracker::set(bool pressed, int64_t t, std::vector<InputEvent>* out) {
@@ -135,7 +167,8 @@ void ButtonTracker::poll(int64_t now, std::vector<InputEvent>* out) {
 }
 
 EncoderCore::EncoderCore(const EncoderConfig& config)
-    : config_(config), decoder_(config.quadrature), debouncer_(config.debounce_ns),
+    : config_(config), decoder_(config.quadrature),
+      debouncer_(config.debounce_ns, config.button_read_at_window_end),
       tracker_(config.long_press_ns) {}
 
 void EncoderCore::start(int a, int b, int sw, int64_t t) {
@@ -191,6 +224,13 @@ void EncoderCore::poll(int64_t now, std::vector<InputEvent>* out) {
         }
         break;
     }
+}
+
+void EncoderCore::button_level(int sw, int64_t t, std::vector<InputEvent>* out) {
+    if (!config_.has_button) return;
+    const bool pressed = config_.button_active_low ? sw == 0 : sw != 0;
+    bool accepted = false;
+    if (debouncer_.settle(pressed, t, &accepted)) tracker_.set(accepted, t, out);
 }
 
 int64_t EncoderCore::next_deadline() const {

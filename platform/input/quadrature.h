@@ -47,26 +47,49 @@ private:
 };
 
 // Time-based debounce: the first edge is taken at once (lowest latency), then the line is
-// ignored for `debounce_ns`; when that ends, a level that differs from the accepted one is taken
-// at that moment. Chatter inside the window is counted as rejected bounces.
+// ignored until it has been quiet for `debounce_ns` (each edge inside the window is counted as
+// a rejected bounce and restarts it). When the window ends, a level that differs from the
+// accepted one is taken at that moment.
+//
+// Which level is "the level at the window's end" depends on who feeds us. Without reads (the
+// mock, the fuzzer: every edge arrives) it is the last edge seen. With `read_at_window_end` (the
+// gpio backend) it is the line's real value, read by the backend: edges get lost below us
+// (gpio-sim's irq_sim drops an edge while its interrupt is masked, libgpiod v1's 16-event kfifo
+// overflows during a slow frame), and a bouncing release whose last rising edge was lost would
+// otherwise come out as release, press, release. The window's end then only asks for a read
+// (needs_read); settle() takes it. Edges stamped at or before the read are already summed up by
+// it (the v1 merge holds edges back ~2 ms) and are rejected as bounce, not judged again.
 class ButtonDebouncer {
 public:
-    explicit ButtonDebouncer(int64_t debounce_ns = 0) : debounce_ns_(debounce_ns) {}
-    void reset(bool level) { accepted_ = raw_ = level; locked_ = false; }
-    // Returns true (and sets *level) when the accepted level changes at time t.
+    explicit ButtonDebouncer(int64_t debounce_ns = 0, bool read_at_window_end = false)
+        : debounce_ns_(debounce_ns), read_at_window_end_(read_at_window_end) {}
+    void reset(bool level);
+    // Returns true (and sets *accepted) when the accepted level changes at time t.
     bool feed(bool level, int64_t t, bool* accepted);
-    // Due timer: may accept the raw level at lock end (sets *t_accept).
+    // Due timer: may accept the raw level at lock end (sets *t_accept). With reads it accepts
+    // nothing and sets needs_read() instead.
     bool poll(int64_t now, bool* accepted, int64_t* t_accept);
+    // The window ended and nothing newer was accepted: the caller should read the line and
+    // call settle() (read mode only).
+    bool needs_read() const { return needs_read_; }
+    // The line's real level read at t (CLOCK_MONOTONIC, stamped before the read). Returns true
+    // (and sets *accepted) when that changes the accepted level; it is taken at t.
+    bool settle(bool level, int64_t t, bool* accepted);
     int64_t next_deadline() const { return locked_ ? lock_until_ : -1; }
     bool level() const { return accepted_; }
     uint64_t rejected() const { return rejected_; }
 
 private:
+    bool accept(bool level, int64_t t, bool* accepted);
     int64_t debounce_ns_;
+    bool read_at_window_end_;
     bool accepted_ = false;
     bool raw_ = false;
     bool locked_ = false;
+    bool needs_read_ = false;
+    bool have_read_ = false;
     int64_t lock_until_ = 0;
+    int64_t read_at_ = 0; // the last settle()'s time: older edges are history
     uint64_t rejected_ = 0;
 };
 
@@ -96,6 +119,9 @@ struct EncoderConfig {
     bool button_active_low = true; // switch to ground with a pull-up: pressed reads 0
     int64_t debounce_ns = 5'000'000;
     int64_t long_press_ns = 800'000'000;
+    // The caller reads the button line when a debounce window ends (button_needs_read /
+    // button_level); without it the last edge seen is taken as the level (ButtonDebouncer).
+    bool button_read_at_window_end = false;
 };
 
 // A, B and SW line edges -> InputEvents. Shared by the gpio backend and the mock's `gpio` lines.
@@ -109,6 +135,10 @@ public:
     void edge(EncoderLine line, int level, int64_t t, std::vector<InputEvent>* out);
     void poll(int64_t now, std::vector<InputEvent>* out);
     int64_t next_deadline() const;
+    // Read mode: the button's debounce window ended; read the SW line and pass its physical
+    // level (0/1, before active-low) to button_level, stamped just before the read.
+    bool button_needs_read() const { return config_.has_button && debouncer_.needs_read(); }
+    void button_level(int sw, int64_t t, std::vector<InputEvent>* out);
     const QuadratureDecoder& decoder() const { return decoder_; }
     uint64_t bounces_rejected() const { return decoder_.bounces() + debouncer_.rejected(); }
 

@@ -86,9 +86,9 @@ if(TARGET hwsim_input_events)
     hwsim_add_test(input_hid input_hid.sh)
   endif()
   if(GPIOD_FOUND)
-    # Known issue (docs/hwsim.md): a bouncing release can give an extra click. Enable once fixed.
+    # Bouncing clicks, with edges lost in gpio-sim: one press and one release each (the backend
+    # reads the SW line when the debounce window ends).
     hwsim_add_test(button_bounce button_bounce.sh)
-    set_tests_properties(hwsim.button_bounce PROPERTIES DISABLED TRUE)
   endif()
 endif()
 

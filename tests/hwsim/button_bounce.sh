@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # button_bounce.sh (hwsim guest): the gpio backend's button debounce against a bouncing contact.
 # Each click is a press held 100 ms and a release, both with contact bounce (extra toggle pairs
-# 80 or 300 us apart, all within 1.5 ms, well inside the backend's 5 ms debounce window); the
-# backend must give exactly one press and one release per click, with the loop idle and with it
-# busy 30 ms a frame (--busy-ms, as the player is while it renders).
-# Known to fail at the time of writing (docs/hwsim.md, "Known issues"): a bouncing release
-# sometimes comes out as release, press, release -- an extra click, which switches the knob's
-# axis back. Registered DISABLED in CTest until the backend is fixed; run it with
+# 80 or 300 us apart by the driver's schedule); the backend must give exactly one press and one
+# release per click, with the loop idle and with it busy 30 ms a frame (--busy-ms, as the player
+# is while it renders).
+# This used to fail (docs/hwsim.md): a bouncing release whose last edge gpio-sim dropped came out
+# as release, press, release (an extra click, which switches the knob's axis back), until the
+# backend read the SW line when the debounce window ends and the window ran until the line was
+# quiet. Under TCG on a loaded host one click's bounce stretches to 5-8 ms of guest time (QEMU
+# descheduled between two pull writes), so the backend debounces 20 ms here (debounce_us; a
+# click is held 100 ms); the 5 ms default is for real contacts. By hand:
 #   scripts/hwsim/run-guest.sh tests/hwsim/button_bounce.sh   (HWSIM_* as in CMakeLists.txt)
 set -euo pipefail
 . "${HWSIM_LIB:?}"
@@ -20,7 +23,7 @@ hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
 failures=0
 for busy in 0 30; do
   events="$work/button-bounce-$busy.jsonl"
-  "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW" --events --busy-ms "$busy" \
+  "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=${HWSIM_DEBOUNCE_US:-20000}" --events --busy-ms "$busy" \
     --duration-ms 60000 > "$events" &
   pid=$!
   hwsim_wait_line_used "$label" ENC_SW 20

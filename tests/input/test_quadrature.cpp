@@ -229,12 +229,126 @@ TEST(ButtonDebouncer, LevelThatSettlesDuringTheWindowIsTakenAtItsEnd) {
     bool level = false;
     EXPECT_TRUE(deb.feed(true, 0, &level));           // press
     EXPECT_FALSE(deb.feed(false, 1'000'000, &level)); // a short tap: released inside the window
-    EXPECT_EQ(deb.next_deadline(), 5'000'000);
+    EXPECT_EQ(deb.next_deadline(), 6'000'000);        // quiet for 5 ms from the last edge
     int64_t t_acc = 0;
-    EXPECT_FALSE(deb.poll(4'999'999, &level, &t_acc));
-    EXPECT_TRUE(deb.poll(5'000'000, &level, &t_acc));
+    EXPECT_FALSE(deb.poll(5'999'999, &level, &t_acc));
+    EXPECT_TRUE(deb.poll(6'000'000, &level, &t_acc));
     EXPECT_FALSE(level);
-    EXPECT_EQ(t_acc, 5'000'000);
+    EXPECT_EQ(t_acc, 6'000'000);
+}
+
+TEST(ButtonDebouncer, BounceLongerThanOneWindowIsOnePress) {
+    // Bounce 1 ms apart for 7 ms (what one click's bounce became under QEMU): a fixed 5 ms
+    // window would end mid-bounce and take the next opposite edge as a release.
+    for (bool reads : {false, true}) {
+        ButtonDebouncer deb(5'000'000, reads);
+        deb.reset(false);
+        bool level = false;
+        int changes = 0;
+        for (int k = 0; k <= 7; ++k)
+            if (deb.feed(k % 2 == 0, int64_t(k) * 1'000'000, &level)) ++changes;
+        // ends pressed (k = 7 is a release edge, k = 8's press edge closes the burst)
+        if (deb.feed(true, 7'500'000, &level)) ++changes;
+        EXPECT_EQ(changes, 1) << "reads " << reads;
+        EXPECT_TRUE(deb.level());
+        EXPECT_EQ(deb.next_deadline(), 12'500'000);
+        int64_t t_acc = 0;
+        EXPECT_FALSE(deb.poll(12'500'000, &level, &t_acc));
+        if (reads) {
+            EXPECT_FALSE(deb.settle(true, 12'600'000, &level));
+        }
+        EXPECT_TRUE(deb.level());
+    }
+}
+
+// A bouncing release whose last rising edge was lost below us (gpio-sim's irq_sim while its
+// interrupt is masked, v1's kfifo overflow): the last edge seen says "pressed" while the line
+// is released. Taking the last edge at the window's end gave release, press (an extra click that
+// switches the knob's axis back); with a read of the line at the window's end it is one release.
+namespace {
+struct LostEdgeRun {
+    std::vector<InputEvent> events;
+    bool asked_for_read = false;
+};
+LostEdgeRun bouncing_release_with_lost_last_edge(bool read_at_window_end) {
+    EncoderConfig c;
+    c.quadrature = {4, 3, false};
+    c.has_button = true;
+    c.button_active_low = true;
+    c.debounce_ns = 5'000'000;
+    c.button_read_at_window_end = read_at_window_end;
+    EncoderCore core(c);
+    core.start(1, 1, 1, 0); // released at open
+    LostEdgeRun run;
+    core.edge(EncoderLine::sw, 0, 1'000'000, &run.events); // a clean press
+    core.poll(10'000'000, &run.events);
+    if (core.button_needs_read()) core.button_level(0, 10'000'000, &run.events); // still held
+    // The release bounces: up, down, up, down, [up: lost]. The line ends released (1).
+    const int64_t t0 = 100'000'000;
+    const int levels[] = {1, 0, 1, 0};
+    for (int k = 0; k < 4; ++k) core.edge(EncoderLine::sw, levels[k], t0 + k * 300'000, &run.events);
+    core.poll(t0 + 5'900'000, &run.events); // the window ends: quiet 5 ms after the last edge
+    run.asked_for_read = core.button_needs_read();
+    if (run.asked_for_read) core.button_level(1, t0 + 5'900'100, &run.events); // the line's real level
+    core.poll(t0 + 50'000'000, &run.events);
+    if (core.button_needs_read()) core.button_level(1, t0 + 50'000'000, &run.events);
+    return run;
+}
+} // namespace
+
+TEST(ButtonDebouncer, LostLastEdgeOfABouncingReleaseIsOneReleaseWithAReadAtTheWindowEnd) {
+    const LostEdgeRun run = bouncing_release_with_lost_last_edge(true);
+    EXPECT_TRUE(run.asked_for_read);
+    ASSERT_EQ(run.events.size(), 2u);
+    EXPECT_EQ(run.events[0].type, InputEventType::press);
+    EXPECT_EQ(run.events[1].type, InputEventType::release);
+    EXPECT_EQ(run.events[1].t_ns, 100'000'000);
+}
+
+TEST(ButtonDebouncer, LostLastEdgeWithoutReadsGivesTheExtraPress) {
+    // The old behaviour, kept for the mock and the fuzzer (no edge is ever lost there): this is
+    // what the read fixes, so the fixture above really loses an edge.
+    const LostEdgeRun run = bouncing_release_with_lost_last_edge(false);
+    EXPECT_FALSE(run.asked_for_read);
+    ASSERT_EQ(run.events.size(), 3u);
+    EXPECT_EQ(run.events[2].type, InputEventType::press);
+}
+
+TEST(ButtonDebouncer, EdgesStampedBeforeTheReadAreHistory) {
+    // v1 merge hold-back: chatter read from the kernel after the settle read, stamped before it.
+    ButtonDebouncer deb(5'000'000, true);
+    deb.reset(false);
+    bool level = false;
+    int64_t t_acc = 0;
+    EXPECT_TRUE(deb.feed(true, 0, &level));
+    EXPECT_FALSE(deb.poll(5'000'000, &level, &t_acc)); // asks for a read instead
+    EXPECT_TRUE(deb.needs_read());
+    EXPECT_EQ(deb.next_deadline(), -1);
+    EXPECT_TRUE(deb.settle(false, 5'200'000, &level)); // released by now
+    EXPECT_FALSE(level);
+    EXPECT_FALSE(deb.needs_read());
+    EXPECT_EQ(deb.next_deadline(), 10'200'000);
+    const uint64_t before = deb.rejected();
+    EXPECT_FALSE(deb.feed(false, 4'900'000, &level)); // held-back edges of that release
+    EXPECT_FALSE(deb.feed(true, 5'100'000, &level));
+    EXPECT_EQ(deb.rejected(), before + 2);
+    EXPECT_FALSE(deb.poll(10'200'000, &level, &t_acc));
+    EXPECT_FALSE(deb.settle(false, 10'300'000, &level)); // no change: no event
+    EXPECT_TRUE(deb.feed(true, 20'000'000, &level));   // a new press after the read counts
+    EXPECT_TRUE(level);
+}
+
+TEST(ButtonDebouncer, WithReadsAnEdgeAfterAnUnpolledWindowIsJudgedByItself) {
+    // The loop was late: the window ended unpolled and the next edge is a real new press. The
+    // lost edge left raw "pressed" behind; the new edge must still be a press, not nothing.
+    ButtonDebouncer deb(5'000'000, true);
+    deb.reset(true); // pressed
+    bool level = true;
+    EXPECT_TRUE(deb.feed(false, 0, &level)); // release; its bounce: down, [up lost]
+    EXPECT_FALSE(deb.feed(true, 300'000, &level));
+    EXPECT_TRUE(deb.feed(true, 200'000'000, &level)); // pressed again, long after the window
+    EXPECT_TRUE(level);
+    EXPECT_FALSE(deb.needs_read()); // a new window started: the old read is moot
 }
 
 TEST(ButtonTracker, LongPressOnceWhileHeld) {
