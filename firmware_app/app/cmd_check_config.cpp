@@ -1,5 +1,6 @@
 // cmd_check_config.cpp: `panolight check-config [FILE]` validates a config file and prints every
-// problem on its own line ("FILE:LINE: key 'a.b': reason"), or "FILE: ok".
+// problem on its own line, in the shape every command's errors have ("panolight: error:
+// FILE:LINE: key 'a.b': reason" on stderr, warnings likewise), or "FILE: ok" on stdout.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <vector>
 #include "app/command.h"
 #include "app/config.h"
+#include "app/log.h"
 
 namespace pl {
 namespace {
@@ -18,9 +20,9 @@ CommandRun setup_check_config(CLI::App& sub) {
         std::vector<std::string> errors, warnings;
         Config config;
         const bool ok = load_config(*file, &config, &errors, &warnings);
-        for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
+        for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
         if (!ok) {
-            for (const std::string& e : errors) std::fprintf(stdout, "%s\n", e.c_str());
+            for (const std::string& e : errors) PL_ERROR("%s", e.c_str());
             return static_cast<int>(exit_failure);
         }
         std::fprintf(stdout, "%s: ok\n", file->c_str());

@@ -23,8 +23,9 @@ struct LightmapArgs {
     int tess = 0;
 };
 
+// Every message has the shape of run's: "panolight: error: ..." through pl_log.
 int usage(const std::string& msg) {
-    std::fprintf(stderr, "lightmap: %s\n", msg.c_str());
+    PL_ERROR("%s", msg.c_str());
     return exit_usage;
 }
 
@@ -42,7 +43,7 @@ int run_lightmap(const LightmapArgs& a) {
     Scene scene;
     std::string error;
     if (!load_scene(a.scene, &scene, &error)) {
-        std::fprintf(stderr, "%s\n", error.c_str());
+        PL_ERROR("%s", error.c_str());
         return exit_failure;
     }
     Light light = scene.light;
@@ -63,7 +64,7 @@ int run_lightmap(const LightmapArgs& a) {
     dopt.height = 16;
     std::unique_ptr<Display> display = open_display(dopt, &error);
     if (!display) {
-        std::fprintf(stderr, "lightmap: %s\n", error.c_str());
+        PL_ERROR("display: %s", error.c_str());
         return exit_failure;
     }
     LightmapPass pass;
@@ -74,7 +75,7 @@ int run_lightmap(const LightmapArgs& a) {
     if (ok) ok = pass.read_back(&pixels, &channels, &error);
     if (ok) ok = save_png(a.out, w, h, channels, pixels.data(), &error);
     if (!ok) {
-        std::fprintf(stderr, "lightmap: %s\n", error.c_str());
+        PL_ERROR("%s", error.c_str());
         return exit_failure;
     }
     PL_INFO("lightmap: wrote %s (%dx%d %s, method %s, %d quads)", a.out.c_str(), w, h, a.mask ? "mask" : "irradiance",

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 #include "app/command.h"
+#include "app/log.h"
 #include "geometry/highlight.h"
 #include "scene/scene.h"
 
@@ -102,26 +103,25 @@ void print_vec3(const glm::dvec3& v) { std::printf("[%.9g, %.9g, %.9g]", v.x, v.
 int run_quads(const QuadsOptions& o) {
     Method method;
     if (!parse_method(o.method, &method)) {
-        std::fprintf(stderr, "panolight quads: --method: unknown method '%s' (paper, quads or exact)\n", o.method.c_str());
+        PL_ERROR("--method: unknown method '%s' (paper, quads or exact)", o.method.c_str());
         return exit_usage;
     }
     Light light;
     double v[3];
     if (!o.sun.empty() && !o.point.empty()) {
-        std::fprintf(stderr, "panolight quads: give --sun or --point, not both\n");
+        PL_ERROR("give --sun or --point, not both");
         return exit_usage;
     }
     Scene scene;
     std::string error;
     if (!load_scene(o.scene, &scene, &error)) {
-        std::fprintf(stderr, "panolight quads: %s\n", error.c_str());
+        PL_ERROR("%s", error.c_str());
         return exit_failure;
     }
     light = scene.light;
     if (!o.sun.empty()) {
         if (!parse_numbers(o.sun, 2, v) || v[1] < -90.0 || v[1] > 90.0) {
-            std::fprintf(stderr, "panolight quads: --sun: expected AZ,EL in degrees with EL in [-90, 90], got '%s'\n",
-                         o.sun.c_str());
+            PL_ERROR("--sun: expected AZ,EL in degrees with EL in [-90, 90], got '%s'", o.sun.c_str());
             return exit_usage;
         }
         light = Light{};
@@ -130,7 +130,7 @@ int run_quads(const QuadsOptions& o) {
         light.elevation_deg = v[1];
     } else if (!o.point.empty()) {
         if (!parse_numbers(o.point, 3, v)) {
-            std::fprintf(stderr, "panolight quads: --point: expected X,Y,Z in metres, got '%s'\n", o.point.c_str());
+            PL_ERROR("--point: expected X,Y,Z in metres, got '%s'", o.point.c_str());
             return exit_usage;
         }
         light = Light{};
@@ -140,7 +140,7 @@ int run_quads(const QuadsOptions& o) {
     int width = 2048, height = 512;
     if (!o.size.empty()) {
         if (!parse_size(o.size, &width, &height)) {
-            std::fprintf(stderr, "panolight quads: --size: expected WxH (1..65536), got '%s'\n", o.size.c_str());
+            PL_ERROR("--size: expected WxH (1..65536), got '%s'", o.size.c_str());
             return exit_usage;
         }
     } else if (!image_header_size(scene.panorama.image, &width, &height)) {
@@ -148,11 +148,11 @@ int run_quads(const QuadsOptions& o) {
         height = 512;
     }
     if (o.tess < 0 || o.tess > 64) {
-        std::fprintf(stderr, "panolight quads: --tess: expected 0 (adaptive) to 64, got %d\n", o.tess);
+        PL_ERROR("--tess: expected 0 (adaptive) to 64, got %d", o.tess);
         return exit_usage;
     }
     if (!(o.max_error >= 0.01 && o.max_error <= 100.0)) {
-        std::fprintf(stderr, "panolight quads: --max-error: expected 0.01 to 100 pixels, got %g\n", o.max_error);
+        PL_ERROR("--max-error: expected 0.01 to 100 pixels, got %g", o.max_error);
         return exit_usage;
     }
     TessOptions tess;

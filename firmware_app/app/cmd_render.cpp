@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include "app/command.h"
+#include "app/config.h" // error_at_key
 #include "app/log.h"
 #include "display/display.h"
 #include "render/renderer.h"
@@ -27,8 +28,9 @@ struct RenderArgs {
     std::string lightmap_size;
 };
 
+// Every message has the shape of run's: "panolight: error: ..." through pl_log.
 int usage(const std::string& msg) {
-    std::fprintf(stderr, "render: %s\n", msg.c_str());
+    PL_ERROR("%s", msg.c_str());
     return exit_usage;
 }
 
@@ -57,7 +59,7 @@ int run_render(const RenderArgs& a) {
     std::string error;
     if (!a.scene.empty()) {
         if (!load_scene(a.scene, &scene, &error)) {
-            std::fprintf(stderr, "%s\n", error.c_str());
+            PL_ERROR("%s", error.c_str());
             return exit_failure;
         }
     } else {
@@ -96,18 +98,19 @@ int run_render(const RenderArgs& a) {
     dopt.vsync = false;
     std::unique_ptr<Display> display = open_display(dopt, &error);
     if (!display) {
-        std::fprintf(stderr, "render: %s\n", error.c_str());
+        PL_ERROR("display: %s", error.c_str());
         return exit_failure;
     }
     if (display->width() != w || display->height() != h) {
-        std::fprintf(stderr, "render: %s display is %dx%d, not the %dx%d asked for\n", display->name(),
-                     display->width(), display->height(), w, h);
+        PL_ERROR("display: %s display is %dx%d, not the %dx%d asked for", display->name(),
+                 display->width(), display->height(), w, h);
         return exit_failure;
     }
     PanoramaRenderer renderer;
     bool ok = renderer.init(ro, &error);
-    if (ok) ok = a.scene.empty() ? renderer.load_panorama_file(a.image, scene.panorama.frame, &error)
-                                 : renderer.load_scene(scene, &error);
+    if (ok && a.scene.empty()) ok = renderer.load_panorama_file(a.image, scene.panorama.frame, &error);
+    if (ok && !a.scene.empty() && !(ok = renderer.load_scene(scene, &error)))
+        error = error_at_key(scene.path, "panorama.image", scene.panorama.image, error); // name the scene's key
     if (ok) ok = renderer.set_light(light, &error);
     const Camera asked{view[0], view[1], view[2]};
     const Camera cam = renderer.clamp(asked, w, h);
@@ -120,7 +123,7 @@ int run_render(const RenderArgs& a) {
     if (ok) ok = display->present(&error);
     if (ok) ok = save_png(a.out, w, h, 4, rgba.data(), &error);
     if (!ok) {
-        std::fprintf(stderr, "%s\n", error.c_str());
+        PL_ERROR("%s", error.c_str());
         return exit_failure;
     }
     PL_INFO("render: wrote %s (%dx%d, %s, %d tile(s) drawn)", a.out.c_str(), w, h, display->name(),

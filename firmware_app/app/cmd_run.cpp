@@ -1,5 +1,6 @@
 // cmd_run.cpp: `panolight run`: the kiosk player. Reads the config file, applies command-line
-// overrides and hands over to run_player() (app/run_loop.cpp).
+// overrides and hands over to run_player() (app/run_loop.cpp), which applies the same overrides
+// again when SIGHUP reloads the file.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include "app/command.h"
@@ -32,18 +33,19 @@ int run_command(const RunArgs& a) {
         }
         for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
     }
-    Config& c = o.config;
-    if (!a.scene.empty()) c.scene = a.scene;
-    if (!a.display.empty()) c.display.backend = a.display;
-    if (!a.input.empty()) c.input.spec = a.input;
-    if (!a.size.empty() && !parse_size(a.size, &c.display.width, &c.display.height)) {
+    o.config_path = cfg;
+    RunOverrides& flags = o.overrides;
+    flags.scene = a.scene;
+    flags.display_backend = a.display;
+    flags.input_spec = a.input;
+    flags.trace = a.trace;
+    if (!a.size.empty() && !parse_size(a.size, &flags.width, &flags.height)) {
         PL_ERROR("--size '%s': expected WxH", a.size.c_str());
         return exit_usage;
     }
-    if (a.fullscreen) c.display.fullscreen = true;
-    if (a.demo) c.control.start_in_demo = true;
-    if (!c.log.trace.empty()) o.trace_path = c.log.trace;
-    if (!a.trace.empty()) o.trace_path = a.trace;
+    flags.fullscreen = a.fullscreen;
+    flags.demo = a.demo;
+    apply_overrides(flags, &o.config);
     o.clock = a.clock;
     o.frames = a.frames;
     o.duration_s = a.duration;

@@ -51,7 +51,8 @@ public:
         errors_found_.push_back({where.begin.line, line(where) + "key '" + key + "': " + why});
     }
     void warn(const toml::source_region& where, const std::string& key, const std::string& why) {
-        warnings_found_.push_back({where.begin.line, line(where) + "warning: key '" + key + "': " + why});
+        // No "warning:" word here: whoever prints it adds the level (PL_WARN).
+        warnings_found_.push_back({where.begin.line, line(where) + "key '" + key + "': " + why});
     }
     void parse_error(const toml::source_region& where, const std::string& why) {
         ++count_;
@@ -266,6 +267,7 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
                     "must be auto, keyboard, gpio:..., hid:..., evdev:... or mock:FILE, got \"" + spec + "\"");
         } else {
             c->input.spec = spec;
+            c->input.spec_key = p + "spec";
             const size_t dev = spec.find("/dev/");
             if (dev != std::string::npos)
                 warn_missing_device(r, *in, p + "spec", "spec", spec.substr(dev, spec.find(',', dev) - dev));
@@ -315,7 +317,10 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
         if (debounce >= 0) built += ",debounce_us=" + std::to_string(debounce);
         if (has_active) built += ",sw_active=" + sw_active;
         if (has_reverse) built += std::string(",reverse=") + (reverse ? "1" : "0");
-        if (backend == "gpio") c->input.spec = built;
+        if (backend == "gpio") {
+            c->input.spec = built;
+            c->input.spec_key = g + "chip";
+        }
     }
     if (hid) {
         const std::string h = "input.hid.";
@@ -340,7 +345,11 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
         if (!usage.empty()) add("usage=" + usage);
         if (!path.empty()) add("path=" + path);
         if (per_detent > 0) add("per_detent=" + std::to_string(per_detent));
-        if (backend == "hid") c->input.spec = built;
+        if (backend == "hid") {
+            c->input.spec = built;
+            // The key that names the device: the path when given, else the first id given.
+            c->input.spec_key = h + (hid->get("path") ? "path" : hid->get("vid") ? "vid" : hid->get("pid") ? "pid" : "usage");
+        }
     }
     if (evdev) {
         const std::string e = "input.evdev.";
@@ -359,7 +368,10 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
         else if (!evdev->get("device") && !evdev->get("name"))
             r.error(evdev->source(), e + "device", "missing: give device (a path) or name (part of the device's name)");
         r.boolean(*evdev, e, "grab", &c->input.grab);
-        if (backend == "evdev") c->input.spec = has_device ? "evdev:" + device : "evdev:name=" + name;
+        if (backend == "evdev") {
+            c->input.spec = has_device ? "evdev:" + device : "evdev:name=" + name;
+            c->input.spec_key = e + (has_device ? "device" : "name");
+        }
     }
     if (mock) {
         const std::string m = "input.mock.";
@@ -372,7 +384,10 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
         } else if (!mock->get("file")) {
             r.error(mock->source(), m + "file", "missing (the mock script)");
         }
-        if (backend == "mock") c->input.spec = "mock:" + file;
+        if (backend == "mock") {
+            c->input.spec = "mock:" + file;
+            c->input.spec_key = m + "file";
+        }
     }
     struct Named { const char* name; const toml::table* t; };
     for (Named n : {Named{"gpio", gpio}, Named{"hid", hid}, Named{"evdev", evdev}, Named{"mock", mock}}) {
@@ -383,7 +398,10 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
             r.warn(n.t->source(), p + n.name,
                    std::string("ignored: input.backend is \"") + backend + "\", not \"" + n.name + "\"");
     }
-    if (!has_spec && (backend == "auto" || backend == "keyboard")) c->input.spec = backend;
+    if (!has_spec && (backend == "auto" || backend == "keyboard")) {
+        c->input.spec = backend;
+        c->input.spec_key = has_backend ? p + "backend" : "";
+    }
 }
 
 void read_display(Reader& r, const toml::table& root, Config* c) {
@@ -595,6 +613,28 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
     r.flush();
     if (out) *out = c;
     return true;
+}
+
+std::string toml_key_where(const std::string& file, const std::string& dotted_key) {
+    const std::string unknown_line = file + ": key '" + dotted_key + "'";
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return unknown_line;
+    std::ostringstream text;
+    text << in.rdbuf();
+    try {
+        const toml::table root = toml::parse(text.str(), file);
+        const toml::node* n = root.at_path(dotted_key).node();
+        if (!n || n->source().begin.line == 0) return unknown_line;
+        return file + ":" + std::to_string(n->source().begin.line) + ": key '" + dotted_key + "'";
+    } catch (const toml::parse_error&) {
+        return unknown_line; // the file changed since it was loaded; the key is still named
+    }
+}
+
+std::string error_at_key(const std::string& file, const std::string& dotted_key, const std::string& value,
+                         const std::string& error) {
+    if (file.empty() || value.empty() || error.rfind(value + ": ", 0) != 0) return error;
+    return toml_key_where(file, dotted_key) + ": " + error;
 }
 
 bool load_config(const std::string& path, Config* out, std::vector<std::string>* errors,

@@ -23,6 +23,9 @@ struct InputConfig {
     // given whole as `input.spec`, or built from the [input.gpio] / [input.hid] / [input.evdev] /
     // [input.mock] table that `input.backend` names (docs/config.md).
     std::string spec = "auto";
+    // The config key the spec came from ("input.hid.path", "input.spec", ...), so that the run
+    // loop's "no such device" names the file and key; "" when it is the default or --input.
+    std::string spec_key;
     // InputOptions (input/input.h) for every backend.
     int long_press_ms = 800;       // a press held this long also sends long_press
     int reopen_interval_ms = 250;  // a lost device is looked for this often
@@ -49,12 +52,24 @@ struct Config {
 // NaN/inf, and inconsistent combinations. Returns true when there were none; `out` then holds
 // the file's values over the defaults. `warnings` (optional) gets lines in the same form for
 // things that are allowed but look wrong, such as a device path that does not exist now (the run
-// loop reports it as an error when it opens the device). Never throws.
+// loop reports it as an error when it opens the device); they carry no "warning:" word (the
+// printer's log level adds it). Never throws.
 bool load_config(const std::string& path, Config* out, std::vector<std::string>* errors,
                  std::vector<std::string>* warnings = nullptr);
 // Same, from text in memory; `path` names the file in messages and anchors relative paths.
 bool parse_config(const std::string& text, const std::string& path, Config* out,
                   std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
+
+// "FILE:LINE: key 'a.b'" for the line of a key's value in a TOML file (a config or a scene), or
+// "FILE: key 'a.b'" when the file cannot be read or lacks the key: the front of a message about a
+// value that file named (a missing device, an unreadable image). Never throws.
+std::string toml_key_where(const std::string& file, const std::string& dotted_key);
+// An error about a file that key `dotted_key` of TOML file `file` named as `value` (an error that
+// starts "VALUE: "), with the naming file, line and key in front:
+// "scene.toml:2: key 'panorama.image': /srv/room.jpg: corrupt or truncated image: ...". Any other
+// error comes back as it is.
+std::string error_at_key(const std::string& file, const std::string& dotted_key, const std::string& value,
+                         const std::string& error);
 
 // The default location of the config file.
 inline constexpr const char* kDefaultConfigPath = "/etc/panolight/panolight.toml";

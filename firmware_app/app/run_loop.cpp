@@ -45,6 +45,22 @@ bool parse_clock(const std::string& s, double* fixed_hz, std::string* error) {
     return false;
 }
 
+void apply_overrides(const RunOverrides& f, Config* c) {
+    if (!f.scene.empty()) c->scene = f.scene;
+    if (!f.display_backend.empty()) c->display.backend = f.display_backend;
+    if (!f.input_spec.empty()) {
+        c->input.spec = f.input_spec;
+        c->input.spec_key.clear(); // no longer a key of the file
+    }
+    if (f.width > 0 && f.height > 0) {
+        c->display.width = f.width;
+        c->display.height = f.height;
+    }
+    if (f.fullscreen) c->display.fullscreen = true;
+    if (f.demo) c->control.start_in_demo = true;
+    if (!f.trace.empty()) c->log.trace = f.trace;
+}
+
 namespace {
 
 bool same_health(const InputHealth& a, const InputHealth& b) {
@@ -81,7 +97,7 @@ void notify(const char* state) {
 #endif
 }
 
-// SIGTERM/SIGINT stop the loop, SIGHUP reloads the scene; read through a signalfd so the
+// SIGTERM/SIGINT stop the loop, SIGHUP reloads the config and the scene; read through a signalfd so the
 // loop's poll() sees them and no handler runs at an awkward moment.
 int open_signal_fd() {
     sigset_t set;
@@ -119,6 +135,55 @@ bool open_inputs(const InputConfig& config, const Display& display, int64_t orig
     return true;
 }
 
+// An input error in the shape of every config message: "FILE:LINE: key 'input.hid.path': ..."
+// when the spec came from the config file, "input: ..." when it came from --input.
+std::string input_error(const Config& config, const std::string& error) {
+    if (config.path.empty() || config.input.spec_key.empty()) return "input: " + error;
+    return toml_key_where(config.path, config.input.spec_key) + ": " + error;
+}
+
+bool same_input(const InputConfig& a, const InputConfig& b) {
+    return a.spec == b.spec && a.long_press_ms == b.long_press_ms && a.reopen_interval_ms == b.reopen_interval_ms &&
+           a.grab == b.grab;
+}
+
+// Every field of ControlSettings (control/controller.h); a field added there must be added here
+// or a reload will not notice that it changed.
+bool same_control(const ControlSettings& a, const ControlSettings& b) {
+    return a.start_axis == b.start_axis && a.degrees_per_detent == b.degrees_per_detent &&
+           a.minutes_per_detent == b.minutes_per_detent && a.long_press_cycles == b.long_press_cycles &&
+           a.azimuth_wrap == b.azimuth_wrap && a.azimuth_min_deg == b.azimuth_min_deg &&
+           a.azimuth_max_deg == b.azimuth_max_deg && a.elevation_min_deg == b.elevation_min_deg &&
+           a.elevation_max_deg == b.elevation_max_deg && a.ease_time_s == b.ease_time_s &&
+           a.idle_timeout_s == b.idle_timeout_s && a.demo_day_length_s == b.demo_day_length_s &&
+           a.demo_night_speedup == b.demo_night_speedup && a.demo_pan_deg_per_s == b.demo_pan_deg_per_s &&
+           a.demo_blend_s == b.demo_blend_s && a.start_in_demo == b.start_in_demo &&
+           a.latitude_deg == b.latitude_deg && a.longitude_deg == b.longitude_deg &&
+           a.utc_offset_hours == b.utc_offset_hours && a.year == b.year && a.month == b.month && a.day == b.day &&
+           a.start_clock_min == b.start_clock_min && a.refraction == b.refraction &&
+           a.north_azimuth_deg == b.north_azimuth_deg;
+}
+
+// The display keys need a new display (a restart): a reload names each one that changed and
+// keeps the running value.
+void keep_display(const DisplayConfig& running, const Config& fresh_config, DisplayConfig* fresh) {
+    struct Key { const char* name; bool changed; };
+    const Key keys[] = {
+        {"display.backend", running.backend != fresh->backend},
+        {"display.width", running.width != fresh->width},
+        {"display.height", running.height != fresh->height},
+        {"display.fullscreen", running.fullscreen != fresh->fullscreen},
+        {"display.drm_device", running.drm_device != fresh->drm_device},
+        {"display.drm_connector", running.drm_connector != fresh->drm_connector},
+        {"display.drm_mode", running.drm_mode != fresh->drm_mode},
+    };
+    for (const Key& k : keys)
+        if (k.changed)
+            PL_WARN("%s: changed, needs a restart (systemctl restart panolight); keeping the running value",
+                    toml_key_where(fresh_config.path, k.name).c_str());
+    *fresh = running;
+}
+
 bool load_scene_for_run(const Config& config, Scene* scene) {
     std::string error;
     std::string path = config.scene;
@@ -140,8 +205,9 @@ int run_player(const RunOptions& o) {
         PL_ERROR("%s", error.c_str());
         return 2;
     }
+    Config config = o.config; // what runs now; SIGHUP replaces it with a good reloaded file
     Scene scene;
-    if (!load_scene_for_run(o.config, &scene)) return 1;
+    if (!load_scene_for_run(config, &scene)) return 1;
     Method method = Method::quads;
     if (!parse_method(o.method, &method)) {
         PL_ERROR("--method '%s': expected paper, quads or exact", o.method.c_str());
@@ -149,13 +215,13 @@ int run_player(const RunOptions& o) {
     }
 
     DisplayOptions dopt;
-    dopt.backend = o.config.display.backend;
-    dopt.width = o.config.display.width;
-    dopt.height = o.config.display.height;
-    dopt.fullscreen = o.config.display.fullscreen;
-    dopt.drm_device = o.config.display.drm_device;
-    dopt.drm_connector = o.config.display.drm_connector;
-    dopt.mode = o.config.display.drm_mode;
+    dopt.backend = config.display.backend;
+    dopt.width = config.display.width;
+    dopt.height = config.display.height;
+    dopt.fullscreen = config.display.fullscreen;
+    dopt.drm_device = config.display.drm_device;
+    dopt.drm_connector = config.display.drm_connector;
+    dopt.mode = config.display.drm_mode;
     std::unique_ptr<Display> display = open_display(dopt, &error);
     if (!display) {
         PL_ERROR("display: %s", error.c_str());
@@ -163,7 +229,13 @@ int run_player(const RunOptions& o) {
     }
     PL_INFO("display %s %dx%d", display->name(), display->width(), display->height());
 
-    FrameRendererPtr renderer = frame_renderer_create(scene, method, &error);
+    // An image error names the scene's key: "scene.toml:2: key 'panorama.image': room.jpg: ...".
+    auto create_renderer = [&](const Scene& s, std::string* why) {
+        FrameRendererPtr r = frame_renderer_create(s, method, why);
+        if (!r) *why = error_at_key(s.path, "panorama.image", s.panorama.image, *why);
+        return r;
+    };
+    FrameRendererPtr renderer = create_renderer(scene, &error);
     if (!renderer) {
         PL_ERROR("%s", error.c_str());
         return 1;
@@ -177,16 +249,17 @@ int run_player(const RunOptions& o) {
     auto run_now = [&]() { return fixed_hz > 0 ? sim_ns : monotonic_now_ns(); };
 
     Inputs inputs;
-    if (!open_inputs(o.config.input, *display, clock_origin_ns, &inputs, &error)) {
-        PL_ERROR("input: %s", error.c_str());
+    if (!open_inputs(config.input, *display, clock_origin_ns, &inputs, &error)) {
+        PL_ERROR("%s", input_error(config, error).c_str());
         return 1;
     }
     for (const auto& b : inputs.backends) PL_INFO("input %s", b->name());
 
-    Controller controller(o.config.control, scene.light, run_now()); // starts in demo if asked
+    Controller controller(config.control, scene.light, run_now()); // starts in demo if asked
+    int64_t detents_before = 0; // the trace's detents count on over a rebuilt controller
 
     TraceWriter trace;
-    if (!o.trace_path.empty() && !trace_open(&trace, o.trace_path, &error)) {
+    if (!config.log.trace.empty() && !trace_open(&trace, config.log.trace, &error)) {
         PL_ERROR("%s", error.c_str());
         return 1;
     }
@@ -237,12 +310,74 @@ int run_player(const RunOptions& o) {
             signalfd_siginfo si;
             while (read(sig_fd, &si, sizeof si) == static_cast<ssize_t>(sizeof si)) {
                 if (si.ssi_signo == SIGHUP) {
-                    // Reload: keep showing the last good content when the new one is bad.
-                    Scene fresh;
+                    // Reload the config file, then the scene. A bad file keeps the last good one.
+                    Config fresh = config;
+                    bool config_changed = false;
+                    if (!o.config_path.empty()) {
+                        std::vector<std::string> errors, warnings;
+                        Config loaded;
+                        if (load_config(o.config_path, &loaded, &errors, &warnings)) {
+                            for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
+                            apply_overrides(o.overrides, &loaded);
+                            keep_display(config.display, loaded, &loaded.display);
+                            fresh = loaded;
+                            config_changed = true;
+                        } else {
+                            for (const std::string& e : errors) PL_ERROR("%s", e.c_str());
+                            PL_WARN("reload failed: %s: keeping the last good config", o.config_path.c_str());
+                        }
+                    }
+                    if (config_changed) {
+                        const int64_t t_now = run_now();
+                        if (!same_input(fresh.input, config.input)) {
+                            // Close first: a gpio line or a grabbed evdev device is held by one
+                            // opener only. If the new spec fails, the old one is opened again.
+                            inputs.backends.clear();
+                            Inputs fresh_inputs;
+                            if (open_inputs(fresh.input, *display, t_now, &fresh_inputs, &error)) {
+                                inputs = std::move(fresh_inputs);
+                                for (const auto& b : inputs.backends) PL_INFO("input %s (reloaded)", b->name());
+                            } else {
+                                PL_ERROR("%s", input_error(fresh, error).c_str());
+                                fresh.input = config.input;
+                                fresh.input.spec_key = config.input.spec_key;
+                                Inputs old_inputs;
+                                if (open_inputs(config.input, *display, t_now, &old_inputs, &error)) {
+                                    inputs = std::move(old_inputs);
+                                    PL_WARN("input: keeping %s", config.input.spec.c_str());
+                                } else {
+                                    PL_ERROR("%s", input_error(config, error).c_str());
+                                    PL_WARN("input: none until the next reload (the demo runs)");
+                                }
+                            }
+                            health.assign(inputs.backends.size(), InputHealth{});
+                        }
+                        if (!same_control(fresh.control, config.control)) {
+                            // Rebuilt from the sun shown now, so the picture does not jump; the
+                            // demo stays on if it was on.
+                            const bool in_demo = controller.output().mode == ControlMode::demo;
+                            detents_before += controller.output().detents;
+                            controller = Controller(fresh.control, controller.output().light, t_now);
+                            if (in_demo) controller.enter_demo(t_now);
+                            PL_INFO("control settings reloaded");
+                        }
+                        if (fresh.log.trace != config.log.trace) {
+                            trace_close(&trace);
+                            trace = TraceWriter{};
+                            if (!fresh.log.trace.empty() && !trace_open(&trace, fresh.log.trace, &error))
+                                PL_ERROR("%s", error.c_str()); // no trace until the next reload
+                            else
+                                PL_INFO("trace: %s", fresh.log.trace.empty() ? "off" : fresh.log.trace.c_str());
+                        }
+                        config = fresh;
+                        PL_INFO("reloaded %s", o.config_path.c_str());
+                    }
+                    Scene fresh_scene;
                     FrameRendererPtr fresh_renderer;
-                    if (load_scene_for_run(o.config, &fresh) &&
-                        (fresh_renderer = frame_renderer_create(fresh, method, &error))) {
-                        scene = fresh;
+                    error.clear();
+                    if (load_scene_for_run(config, &fresh_scene) &&
+                        (fresh_renderer = create_renderer(fresh_scene, &error))) {
+                        scene = fresh_scene;
                         renderer = std::move(fresh_renderer);
                         frame_renderer_set_light(renderer.get(), controller.output().light);
                         PL_INFO("reloaded %s", scene.path.c_str());
@@ -341,7 +476,7 @@ int run_player(const RunOptions& o) {
         rec.mode = control_mode_name(out.mode);
         rec.sun_azimuth_deg = out.light.azimuth_deg;
         rec.sun_elevation_deg = out.light.elevation_deg;
-        rec.detents = out.detents;
+        rec.detents = detents_before + out.detents;
         rec.events = consumed;
         rec.recompute_us = recompute_us;
         rec.render_ms = render_ms;

@@ -14,14 +14,26 @@ struct ScreenshotRequest {
     std::string path;
 };
 
+// The command-line flags that override the config file; kept so that a reload (SIGHUP) applies
+// them again over the fresh file. Empty / false = not given.
+struct RunOverrides {
+    std::string scene, display_backend, input_spec, trace;
+    int width = 0, height = 0;     // --size (0 = not given)
+    bool fullscreen = false, demo = false;
+};
+
+// Puts the flags over a loaded config (`input.spec_key` is cleared when --input replaces the spec).
+void apply_overrides(const RunOverrides& flags, Config* config);
+
 struct RunOptions {
     Config config;                 // the config file with command-line overrides applied
+    std::string config_path;       // the file `config` came from ("" = defaults); SIGHUP reloads it
+    RunOverrides overrides;        // re-applied over the file on every reload
     std::string clock = "real";    // "real" | "fixed:HZ" (every frame advances 1/HZ s)
     int64_t frames = -1;           // stop after this many frames (-1: no limit)
     double duration_s = -1.0;      // stop after this much run-clock time (-1: no limit)
     std::vector<ScreenshotRequest> screenshots;
     std::string headless_out;      // headless display: write a frame a second here (demo script)
-    std::string trace_path;
     std::string method = "quads";  // highlight method: quads | paper | exact
     double pitch_deg = 0.0, fov_deg = 70.0, yaw_deg = 0.0; // the camera (yaw adds to the demo pan)
     bool stop_when_script_done = false; // mock input: stop one second after the script's end
@@ -31,6 +43,9 @@ struct RunOptions {
 bool parse_clock(const std::string& s, double* fixed_hz, std::string* error);
 
 // Runs until a stop condition, SIGTERM/SIGINT, or a fatal error. Returns the exit code.
+// SIGHUP reloads the config file and the scene (docs/reliability.md, "Reload"): input, control
+// and trace changes apply live, display changes are logged as needing a restart, and a bad
+// file keeps the last good config or content.
 int run_player(const RunOptions& options);
 
 } // namespace pl

@@ -1,10 +1,15 @@
 // image_load.cpp: OpenImageIO behind image_load.h. The pixel cap is checked from the header
 // so a file that declares 100000 x 100000 never allocates; every OIIO error becomes one line.
+// PNGs are encoded in memory and written with checked stdio calls (a full disk is an error).
 #include "render/image_load.h"
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -142,16 +147,78 @@ bool load_image(const std::string& path, const ImageLoadOptions& options, Image*
     return true;
 }
 
+namespace {
+
+// Writes all of `bytes` to an open stream and closes it; every step checked, because a full
+// disk shows up only as a short fwrite or a failed fflush/fclose (ENOSPC, EDQUOT, EIO).
+bool write_and_close(FILE* f, const std::vector<unsigned char>& bytes, const std::string& path, std::string* error) {
+    const size_t put = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
+    int saved = put == bytes.size() ? 0 : errno;
+    if (saved == 0 && std::fflush(f) != 0) saved = errno;
+    if (std::fclose(f) != 0 && saved == 0) saved = errno;
+    if (saved != 0) {
+        *error = path + ": cannot write: " + std::strerror(saved);
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
 bool save_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
               std::string* error) {
-    auto o = OIIO::ImageOutput::create(path);
+    // Encode into memory first: OpenImageIO's PNG writer does not check its write() calls, so a
+    // file written by it on a full disk is cut short and still reported as saved.
+    std::vector<unsigned char> png;
+    OIIO::Filesystem::IOVecOutput memory(png);
+    auto o = OIIO::ImageOutput::create("png", &memory);
     if (!o) {
         *error = path + ": cannot write: " + one_line(OIIO::geterror());
         return false;
     }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!o->open(path, spec) || !o->write_image(OIIO::TypeDesc::UINT8, pixels) || !o->close()) {
-        *error = path + ": cannot write: " + one_line(o->geterror());
+    if (!o->set_ioproxy(&memory) || !o->open(path, spec) || !o->write_image(OIIO::TypeDesc::UINT8, pixels) ||
+        !o->close()) {
+        *error = path + ": cannot encode PNG: " + one_line(o->geterror());
+        return false;
+    }
+    o.reset();
+
+    // A device or a pipe (e.g. /dev/full, or a link to one) is written in place; a file goes
+    // through a temporary file in the same folder and a rename, so a failed write never leaves
+    // half a PNG under the name (nor replaces a good older one).
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        FILE* f = std::fopen(path.c_str(), "wb");
+        if (!f) {
+            *error = path + ": cannot open for writing: " + std::strerror(errno);
+            return false;
+        }
+        return write_and_close(f, png, path, error);
+    }
+    std::string tmp = path + ".tmp-XXXXXX";
+    const int fd = ::mkstemp(tmp.data());
+    if (fd < 0) {
+        *error = path + ": cannot create a temporary file next to it: " + std::strerror(errno);
+        return false;
+    }
+    ::fchmod(fd, 0644); // mkstemp makes 0600; a screenshot is for people to look at
+    FILE* f = ::fdopen(fd, "wb");
+    if (!f) {
+        const int saved = errno;
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        *error = path + ": cannot write: " + std::strerror(saved);
+        return false;
+    }
+    if (!write_and_close(f, png, path, error)) {
+        ::unlink(tmp.c_str());
+        return false;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int saved = errno;
+        ::unlink(tmp.c_str());
+        *error = path + ": cannot write: rename from " + tmp + ": " + std::strerror(saved);
         return false;
     }
     return true;

@@ -23,7 +23,10 @@ struct ImageLoadOptions {
 // One-line errors that start with the file name. Never throws.
 bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error);
 
-// Writes 1 (gray), 3 or 4 channel 8-bit pixels, row 0 at the top.
+// Writes 1 (gray), 3 or 4 channel 8-bit pixels, row 0 at the top. The PNG is encoded in memory
+// and written to a temporary file next to `path`, then renamed, so a full disk or a write error is
+// a one-line error naming `path` and leaves no half file. A device (/dev/full, or a link to one)
+// is written in place.
 bool save_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
               std::string* error);
 

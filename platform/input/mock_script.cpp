@@ -96,6 +96,7 @@ bool parse_mock_script(const std::string& text, const std::string& file_name, Mo
     bool seen_step = false;
     bool plugged = true;
     bool descriptor_lines = false;
+    int hid_line = 0; // the first 'device hid' or 'hid-descriptor' line, named by descriptor errors
     auto fail = [&](const std::string& why) {
         *error = file_name + ":" + std::to_string(line_no) + ": " + why;
         return false;
@@ -114,6 +115,7 @@ bool parse_mock_script(const std::string& text, const std::string& file_name, Mo
                 if (!parse_hex_bytes(hex, &out->hid_descriptor, &e)) return fail(e);
                 out->has_hid = true;
                 descriptor_lines = true;
+                if (hid_line == 0) hid_line = line_no;
                 continue;
             }
             if (w.size() < 2) return fail("'device' needs a kind: encoder, hid or evdev");
@@ -142,6 +144,7 @@ bool parse_mock_script(const std::string& text, const std::string& file_name, Mo
                     out->hid_per_detent = int(v);
                 }
                 out->has_hid = true;
+                if (hid_line == 0) hid_line = line_no;
             } else if (w[1] == "evdev") {
                 for (size_t k = 2; k < w.size(); ++k) {
                     const std::string& opt = w[k];
@@ -219,6 +222,17 @@ bool parse_mock_script(const std::string& text, const std::string& file_name, Mo
     }
     if (out->has_hid && out->hid_descriptor.empty())
         return fail("'device hid auto' needs hid-descriptor lines");
+    if (out->has_hid) {
+        // The descriptor is checked here, as the backend will use it, so that its error names
+        // the line that gave it (the backend only knows the file).
+        HidReportLayout layout;
+        HidKnobDecoder decoder;
+        std::string e;
+        line_no = hid_line;
+        if (!parse_hid_descriptor(out->hid_descriptor.data(), out->hid_descriptor.size(), &layout, &e) ||
+            !decoder.configure(layout, out->hid_kind, out->hid_per_detent, &e))
+            return fail(e);
+    }
     return true;
 }
 

@@ -6,8 +6,8 @@
 #                    the scene error and that it keeps the last good content; a good file again
 #                    and SIGHUP: reloaded
 #   trace_full       --trace /dev/full: one error line, the player goes on, exit 0
-#   screenshot_full  a screenshot onto a full disk (a .png link to /dev/full): the player goes on,
-#                    exit 0 (the lost screenshot is not reported yet: docs/reliability.md)
+#   screenshot_full  a screenshot onto a full disk (a .png link to /dev/full): one error naming
+#                    the file and ENOSPC, the player goes on, exit 0
 #   input_lost       mock `4.0 unplug` / `5.0 plug`: the trace shows the device gone and back,
 #                    and turns after the replug still move the sun
 #   faults.py --panolight BIN --case NAME
@@ -129,11 +129,12 @@ def case_screenshot_full(panolight, tmp):
     if p.returncode != 0:
         fail(f"exit {p.returncode}, expected 0: {p.stderr}")
     errs = [l for l in p.stderr.splitlines() if l.startswith("panolight: error: ")]
-    # Known gap (docs/reliability.md): OpenImageIO's PNG writer ignores the ENOSPC of its
-    # write(), so save_png reports success and the screenshot is lost without a word. What must
-    # hold now: the player survives; at most one error, and it names the file.
-    if len(errs) > 1 or (errs and "shot.png" not in errs[0]):
-        fail(f"expected at most one screenshot error naming shot.png: {p.stderr}")
+    # save_png encodes in memory and checks every write, so the lost screenshot is one error
+    # that names the file and the reason, logged once; the frames go on.
+    if len(errs) != 1 or f"{shot}: cannot write: No space left on device" not in errs[0]:
+        fail(f"expected one screenshot error naming {shot} and ENOSPC: {p.stderr}")
+    if not os.path.islink(shot):
+        fail("the link to /dev/full was replaced")
     if len(read_trace(trace)) != 10:
         fail("the player did not draw all 10 frames after the failed screenshot")
 

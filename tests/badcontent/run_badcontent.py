@@ -2,7 +2,8 @@
 # run_badcontent.py: runs the real panolight binary on each bad file of expect.tsv and checks
 # that it exits with the expected code and prints exactly ONE error line, which contains the
 # expected text (the file name and the key or line). Runs from a scratch directory with absolute
-# paths, so messages must not depend on the working directory.
+# paths, so messages must not depend on the working directory. Every error line must start with
+# "panolight: error: " and no line may carry its level word twice.
 #   run_badcontent.py --panolight BIN [--only FILE [--command COMMAND]] [--show]
 # --show prints what each command actually said (for writing expectations by hand).
 import argparse, os, shlex, subprocess, sys, tempfile
@@ -19,7 +20,12 @@ COMMANDS = {
     "run-config": "run --config {file} --display headless --frames 1",
     "run-mock": "run --config {good_config} --input mock:{file} --display headless --clock fixed:60 --frames 2",
     "run-scene": "run --config {good_config} --scene {file} --input none --display headless --frames 1",
+    "quads": "quads --scene {file}",
 }
+
+# Every command's error has the one shape `run` uses (pl_log's level prefix, so journald gets a
+# priority for it), and a log line carries its level word once.
+ERROR_PREFIX = "panolight: error: "
 
 def read_table():
     rows = []
@@ -65,6 +71,13 @@ def check(panolight, row, tmp, show):
         problems.append(f"{len(errs)} error lines, expected exactly one")
     if not any(want_text in e for e in errs):
         problems.append(f"no error line contains {want_text!r}")
+    if any(not e.startswith(ERROR_PREFIX) for e in errs):
+        problems.append(f"an error line does not start with {ERROR_PREFIX!r}")
+    for l in (p.stdout + p.stderr).splitlines():
+        # (not "error:": library texts such as "JPEG error: ..." may follow our prefix)
+        for word in ("warning:", "info:"):
+            if l.count(word) > 1:
+                problems.append(f"{word!r} twice in one line: {l!r}")
     return [f"{name} ({command}): {x}\n  output: {(p.stdout + p.stderr).strip()}" for x in problems]
 
 def main():

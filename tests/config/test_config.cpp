@@ -242,9 +242,11 @@ TEST(Config, MissingDevicePathsAreWarningsNotErrors) {
     const Result r = parse("[input]\nbackend = \"hid\"\n[input.hid]\npath = \"/dev/hidraw99\"\n");
     EXPECT_TRUE(r.ok) << joined(r.errors);
     ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_EQ(r.warnings[0], "/etc/panolight/t.toml:4: warning: key 'input.hid.path': /dev/hidraw99 does not exist "
+    // No "warning:" word in the text: the printer's PL_WARN adds it (once).
+    EXPECT_EQ(r.warnings[0], "/etc/panolight/t.toml:4: key 'input.hid.path': /dev/hidraw99 does not exist "
                              "now (the run loop reports it when it opens the device)");
     EXPECT_EQ(r.config.input.spec, "hid:path=/dev/hidraw99");
+    EXPECT_EQ(r.config.input.spec_key, "input.hid.path");
     const Result s = parse("[input]\nspec = \"evdev:/dev/input/event77\"\n");
     EXPECT_TRUE(s.ok);
     EXPECT_EQ(s.warnings.size(), 1u);
@@ -255,7 +257,27 @@ TEST(Config, AnUnusedInputTableIsAWarning) {
     EXPECT_TRUE(r.ok) << joined(r.errors);
     EXPECT_EQ(r.config.input.spec, "keyboard");
     ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_NE(r.warnings[0].find("t.toml:3: warning: key 'input.gpio': ignored"), std::string::npos) << r.warnings[0];
+    EXPECT_NE(r.warnings[0].find("t.toml:3: key 'input.gpio': ignored"), std::string::npos) << r.warnings[0];
+}
+
+// Every input table records the key that names its device, so `run` can say where a missing
+// device was named; the key's line is found again from the file.
+TEST(Config, TheSpecRemembersTheKeyThatNamedTheDevice) {
+    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\ndevice = \"/dev/input/x\"\n").config.input.spec_key,
+              "input.evdev.device");
+    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"PowerMate\"\n").config.input.spec_key,
+              "input.evdev.name");
+    EXPECT_EQ(parse("[input]\nbackend = \"gpio\"\n[input.gpio]\nchip = \"c\"\na = 1\nb = 2\n").config.input.spec_key,
+              "input.gpio.chip");
+    EXPECT_EQ(parse("[input]\nbackend = \"hid\"\n[input.hid]\nvid = 0x077d\n").config.input.spec_key,
+              "input.hid.vid");
+    EXPECT_EQ(parse("[input]\nspec = \"keyboard\"\n").config.input.spec_key, "input.spec");
+    EXPECT_EQ(parse("").config.input.spec_key, "");
+
+    const std::string bad = std::string(PANOLIGHT_CONFIG_TEST_DIR) + "/bad.toml";
+    EXPECT_EQ(toml_key_where(bad, "display.width"), bad + ":5: key 'display.width'");
+    EXPECT_EQ(toml_key_where(bad, "display.no_such_key"), bad + ": key 'display.no_such_key'");
+    EXPECT_EQ(toml_key_where("/nonexistent/x.toml", "a.b"), "/nonexistent/x.toml: key 'a.b'");
 }
 
 TEST(Config, DateTodayAndTimeForms) {

@@ -1,9 +1,13 @@
 // test_image_load.cpp: images in through OpenImageIO. Bad files (missing, zero bytes, truncated
 // JPEG, garbage PNG, a PNG header declaring 100000 x 100000, over the pixel cap) give one line
-// naming the file and no crash; 16-bit and float (EXR) files convert as documented.
+// naming the file and no crash; 16-bit and float (EXR) files convert as documented; save_png
+// round-trips and reports a full disk (/dev/full) as one line naming the file.
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 #include "render/image_load.h"
@@ -141,6 +145,62 @@ TEST(ImageLoad, SixteenBitAndFloatConvert) {
     EXPECT_LT(int(expect[0]), 255);
     EXPECT_GT(expect[0], expect[1]);
     EXPECT_GT(expect[1], expect[2]);
+}
+
+// save_png: the round trip, and a full disk (/dev/full, which fails every write with ENOSPC)
+// reported as one line naming the file instead of a silently lost screenshot.
+TEST(SavePng, RoundTripsAndLeavesNoTemporaryFile) {
+    const std::string dir = ::testing::TempDir() + "pl_save_png_dir";
+    std::filesystem::remove_all(dir);
+    ASSERT_TRUE(std::filesystem::create_directories(dir));
+    const std::string path = dir + "/shot.png";
+    // Opaque: OpenImageIO reads a PNG with alpha < 255 as associated (premultiplied) colour.
+    const std::vector<unsigned char> px = {10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 1, 2, 3, 255};
+    std::string error;
+    ASSERT_TRUE(save_png(path, 2, 2, 4, px.data(), &error)) << error;
+    Image img;
+    ASSERT_TRUE(load_image(path, {}, &img, &error)) << error;
+    ASSERT_EQ(img.width, 2);
+    ASSERT_EQ(img.height, 2);
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(int(img.rgba[size_t(i * 4 + k)]), int(px[size_t(i * 4 + k)]));
+    // Overwriting an existing file works too, and only the PNG is left in the folder.
+    ASSERT_TRUE(save_png(path, 2, 2, 4, px.data(), &error)) << error;
+    int entries = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        ++entries;
+        EXPECT_EQ(e.path().filename(), "shot.png");
+    }
+    EXPECT_EQ(entries, 1);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(SavePng, FullDiskIsOneLineNamingTheFile) {
+    const std::vector<unsigned char> px(64 * 64 * 3, 77);
+    std::string error;
+    EXPECT_FALSE(save_png("/dev/full", 64, 64, 3, px.data(), &error));
+    EXPECT_EQ(error.rfind("/dev/full: ", 0), 0u) << error;
+    EXPECT_NE(error.find(std::strerror(ENOSPC)), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+
+    // Through a link named .png, as a screenshot path would be.
+    const std::string link = temp_path("full_link.png");
+    std::filesystem::remove(link);
+    std::filesystem::create_symlink("/dev/full", link);
+    error.clear();
+    EXPECT_FALSE(save_png(link, 64, 64, 3, px.data(), &error));
+    EXPECT_EQ(error.rfind(link + ": ", 0), 0u) << error;
+    EXPECT_TRUE(std::filesystem::is_symlink(link)) << "the link to the device must stay";
+    std::filesystem::remove(link);
+}
+
+TEST(SavePng, MissingFolderIsOneLineNamingTheFile) {
+    const std::vector<unsigned char> px(4 * 4, 9);
+    const std::string path = ::testing::TempDir() + "pl_no_such_folder/sub/shot.png";
+    std::string error;
+    EXPECT_FALSE(save_png(path, 4, 4, 1, px.data(), &error));
+    EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+    EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 } // namespace
