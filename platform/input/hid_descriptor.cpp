@@ -184,8 +184,9 @@ bool parse_hid_descriptor(const uint8_t* data, size_t size, HidReportLayout* out
                 if (umax < umin) return fail(error, at, "Usage Maximum below Usage Minimum");
                 if (!variable) {
                     if (list.empty() && l.have_min) {
-                        if (umax - umin + 1 > kMaxArrayUsages) return fail(error, at, "usage range too large");
-                        for (uint32_t x = umin; x <= umax; ++x) list.push_back(x);
+                        // 64-bit: 0..0xFFFFFFFF has 2^32 usages, which wraps to 0 in 32 bits (fuzz_hid).
+                        if (uint64_t(umax) - umin + 1 > kMaxArrayUsages) return fail(error, at, "usage range too large");
+                        for (uint64_t x = umin; x <= umax; ++x) list.push_back(uint32_t(x));
                     }
                     f.usages = list;
                 }

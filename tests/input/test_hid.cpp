@@ -245,6 +245,10 @@ TEST(HidDescriptor, CapsFieldsAndRejectsAZeroRangeCounter) {
     EXPECT_FALSE(parse_hid_descriptor(many.data(), many.size(), &l, &e));
     EXPECT_EQ(e, "hid descriptor byte 11: more than 4096 input fields");
 
+    const auto wrapping_range = hex("05 09 1b 00 00 00 00 2b ff ff ff ff 75 01 95 01 81 00"); // 2^32 usages
+    EXPECT_FALSE(parse_hid_descriptor(wrapping_range.data(), wrapping_range.size(), &l, &e));
+    EXPECT_EQ(e, "hid descriptor byte 16: usage range too large");
+
     const auto full_range = hex("05 01 09 0e a1 01 09 37 17 00 00 00 80 27 ff ff ff 7f 75 20 95 01 81 02 c0");
     ASSERT_TRUE(parse_hid_descriptor(full_range.data(), full_range.size(), &l, &e)) << e;
     HidKnobDecoder dec;
