@@ -39,6 +39,7 @@ Highlight compute_highlight(const Scene& scene, const Light& light, Method metho
     Highlight h;
     const std::vector<Beam> beams = light_beams(scene, light);
     for (const Beam& beam : beams) {
+        const size_t first = h.pieces.size();
         for (Face f : all_faces) {
             std::vector<glm::dvec3> poly = lit_polygon(scene.room, f, beam);
             if (poly.empty()) continue;
@@ -46,9 +47,11 @@ Highlight compute_highlight(const Scene& scene, const Light& light, Method metho
             piece.face = f;
             piece.window = beam.window;
             piece.polygon = std::move(poly);
-            if (method == Method::quads) tessellate_piece(scene, light, width, height, tess, &piece);
             h.pieces.push_back(std::move(piece));
         }
+        if (method == Method::quads) // a beam's pieces together, so they meet without cracks
+            tessellate_pieces(scene, light, width, height, tess,
+                              std::span<HighlightPiece>(h.pieces).subspan(first));
     }
     return h;
 }

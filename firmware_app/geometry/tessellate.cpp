@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include "geometry/room_box.h"
 
 namespace pl {
@@ -20,6 +21,7 @@ namespace pl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kMinGap = 1e-12; // azimuths closer than this are one breakpoint
 
 // The panorama's (phi, slope) -> pixel mapping. Inside, a point's height is its slope
 // s = y / rho (rho = sqrt(x^2 + z^2)), +-inf below or above the eye; the image row is linear in s
@@ -118,11 +120,10 @@ struct Breakpoint {
 
 // Buffers reused across one piece's quadrants (the tessellation runs on every light change).
 struct Scratch {
-    std::vector<glm::dvec3> half, quarter, at;
-    std::vector<double> slope, dist;
+    std::vector<glm::dvec3> at;
+    std::vector<double> dist;
     std::vector<int> side;
     std::vector<std::pair<double, size_t>> order;
-    std::vector<Breakpoint> bps;
     std::vector<QuadVertex> prev, cur;
 };
 
@@ -288,52 +289,72 @@ Breakpoint breakpoint_at(const QuadrantPiece& piece, const glm::dvec3& p, double
     return {phi_of(p, sx), h, piece.span_at(h)};
 }
 
-void tessellate_quadrant(const PanoMap& map, const Emitter& emitter, const Room& room, Face face,
-                         const std::vector<glm::dvec3>& poly, double sx, const TessOptions& tess, Scratch* sc) {
-    sc->slope.clear();
+// The breakpoints of one quadrant of one piece: its own slices (vertices and, on a cylinder,
+// where the boundary crosses the image's top or bottom edge), each refined by bisection or
+// split into tess.level columns.
+void quadrant_breakpoints(const QuadrantPiece& piece, const PanoMap& map, double sx, const TessOptions& tess,
+                          Scratch* sc, std::vector<Breakpoint>* bps) {
+    const std::vector<glm::dvec3>& poly = piece.poly;
     std::vector<glm::dvec3>& at = sc->at; // the points whose azimuths cut the piece into slices
     at.clear();
     for (const glm::dvec3& p : poly) {
-        sc->slope.push_back(slope_of(p));
         if (p.x == 0.0 && p.z == 0.0) continue; // below/above the eye: every azimuth
         at.push_back(p);
     }
-    const QuadrantPiece piece{&map, &room, face, poly, sc->slope, sc->side, sc->dist};
     if (map.cyl) {
         for (size_t i = 0; i < poly.size(); ++i) {
             cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.top, &at);
             cone_crossings(poly[i], poly[(i + 1) % poly.size()], map.bottom, &at);
         }
     }
+    bps->clear();
     if (at.size() < 2) return;
     std::vector<std::pair<double, size_t>>& order = sc->order;
     order.clear();
     for (size_t i = 0; i < at.size(); ++i) order.push_back({phi_of(at[i], sx), i});
     std::sort(order.begin(), order.end());
-    const double min_gap = 1e-12;
     const double min_dphi = 2.0 * kPi / map.width * 1e-3;
-    std::vector<Breakpoint>& bps = sc->bps;
-    bps.clear();
     for (const auto& [phi, i] : order) {
-        if (!bps.empty() && phi - bps.back().phi <= min_gap) continue;
+        if (!bps->empty() && phi - bps->back().phi <= kMinGap) continue;
         const Breakpoint b = breakpoint_at(piece, at[i], sx);
-        if (bps.empty()) {
-            bps.push_back(b);
+        if (bps->empty()) {
+            bps->push_back(b);
             continue;
         }
-        const Breakpoint a = bps.back();
+        const Breakpoint a = bps->back();
         if (tess.level > 0) {
             for (int c = 1; c < tess.level; ++c) {
                 const double ph = a.phi + (b.phi - a.phi) * c / tess.level;
                 const glm::dvec2 h(std::sin(ph), -std::cos(ph));
-                bps.push_back({ph, h, piece.span_at(h)});
+                bps->push_back({ph, h, piece.span_at(h)});
             }
-            bps.push_back(b);
+            bps->push_back(b);
         } else {
-            refine(piece, a, b, tess.max_error_px, min_dphi, 20, &bps);
+            refine(piece, a, b, tess.max_error_px, min_dphi, 20, bps);
         }
     }
-    emitter.emit(bps, sc->prev, sc->cur);
+}
+
+// Adds to `own` every azimuth of `shared` strictly inside own's range, so that pieces of one
+// beam on two faces cut their common room edge at the same azimuths: the same vertices on both
+// sides of the edge, which GL rasterizes without a crack or an overlap. (Refined apart, each
+// face's chords of the curved edge differ by up to max_error_px, and texel centres in the
+// sliver between them stayed dark.)
+void merge_breakpoints(const QuadrantPiece& piece, const std::vector<double>& shared, std::vector<Breakpoint>* own,
+                       std::vector<Breakpoint>* out) {
+    out->clear();
+    if (own->empty()) return;
+    const double lo = own->front().phi, hi = own->back().phi;
+    auto it = std::upper_bound(shared.begin(), shared.end(), lo + kMinGap);
+    for (const Breakpoint& b : *own) {
+        for (; it != shared.end() && *it < b.phi - kMinGap && *it < hi - kMinGap; ++it) {
+            if (!out->empty() && *it - out->back().phi <= kMinGap) continue;
+            const glm::dvec2 h(std::sin(*it), -std::cos(*it));
+            out->push_back({*it, h, piece.span_at(h)});
+        }
+        while (it != shared.end() && *it <= b.phi + kMinGap) ++it; // the same azimuth as b
+        out->push_back(b);
+    }
 }
 
 } // namespace
@@ -380,26 +401,60 @@ QuadVertex shade_point(const VertexShading& s, const glm::dvec3& p, Face face) {
     return v;
 }
 
-void tessellate_piece(const Scene& scene, const Light& light, int width, int height, const TessOptions& tess,
-                      HighlightPiece* piece) {
-    piece->quads.clear();
-    if (width <= 0 || height <= 0 || piece->polygon.size() < 3) return;
+void tessellate_pieces(const Scene& scene, const Light& light, int width, int height, const TessOptions& tess,
+                       std::span<HighlightPiece> pieces) {
+    for (HighlightPiece& piece : pieces) piece.quads.clear();
+    if (width <= 0 || height <= 0 || pieces.empty()) return;
     const PanoMap map = make_map(scene.panorama.frame, width, height);
     if (map.cyl && !(map.top > map.bottom)) return;
-    const VertexShading shading = make_shading(scene.windows[static_cast<size_t>(piece->window)], light);
     const int rows = tess.level > 0 ? tess.level : 1;
-    const Emitter emitter{&map, &shading, &scene.room, piece->face, rows, &piece->quads};
     const double scale = std::max(1.0, glm::length(scene.room.max - scene.room.min));
+    // One quadrant at a time: every piece's part of it, its own breakpoints, then all of them merged.
+    struct Part {
+        size_t piece;
+        std::vector<glm::dvec3> poly;
+        std::vector<double> slope;
+        std::vector<Breakpoint> bps;
+    };
     Scratch sc;
+    std::vector<Part> parts;
+    std::vector<double> shared;
+    std::vector<Breakpoint> merged;
+    std::vector<glm::dvec3> half;
     for (double sx : {-1.0, 1.0}) {
-        clip_axis(piece->polygon, 0, sx, &sc.half);
-        if (sc.half.size() < 3) continue;
         for (double sz : {-1.0, 1.0}) {
-            clip_axis(sc.half, 2, sz, &sc.quarter);
-            if (sc.quarter.size() < 3 || polygon_area(sc.quarter) <= 1e-18 * scale * scale) continue;
-            tessellate_quadrant(map, emitter, scene.room, piece->face, sc.quarter, sx, tess, &sc);
+            parts.clear();
+            shared.clear();
+            for (size_t k = 0; k < pieces.size(); ++k) {
+                if (pieces[k].polygon.size() < 3) continue;
+                clip_axis(pieces[k].polygon, 0, sx, &half);
+                if (half.size() < 3) continue;
+                Part part{k, {}, {}, {}};
+                clip_axis(half, 2, sz, &part.poly);
+                if (part.poly.size() < 3 || polygon_area(part.poly) <= 1e-18 * scale * scale) continue;
+                for (const glm::dvec3& p : part.poly) part.slope.push_back(slope_of(p));
+                const QuadrantPiece qp{&map, &scene.room, pieces[k].face, part.poly, part.slope, sc.side, sc.dist};
+                quadrant_breakpoints(qp, map, sx, tess, &sc, &part.bps);
+                for (const Breakpoint& b : part.bps) shared.push_back(b.phi);
+                parts.push_back(std::move(part));
+            }
+            std::sort(shared.begin(), shared.end());
+            for (Part& part : parts) {
+                HighlightPiece& piece = pieces[part.piece];
+                const QuadrantPiece qp{&map, &scene.room, piece.face, part.poly, part.slope, sc.side, sc.dist};
+                if (parts.size() > 1) merge_breakpoints(qp, shared, &part.bps, &merged);
+                else merged.swap(part.bps);
+                const VertexShading shading = make_shading(scene.windows[static_cast<size_t>(piece.window)], light);
+                const Emitter emitter{&map, &shading, &scene.room, piece.face, rows, &piece.quads};
+                emitter.emit(merged, sc.prev, sc.cur);
+            }
         }
     }
+}
+
+void tessellate_piece(const Scene& scene, const Light& light, int width, int height, const TessOptions& tess,
+                      HighlightPiece* piece) {
+    tessellate_pieces(scene, light, width, height, tess, std::span<HighlightPiece>(piece, 1));
 }
 
 } // namespace pl

@@ -1,6 +1,7 @@
 // tessellate.h: turns a lit polygon on a room face into PanoQuads in panorama pixels (the
 // `quads` method), and the per-vertex light attributes shared with the `paper` method.
 #pragma once
+#include <span>
 #include "geometry/highlight.h"
 
 namespace pl {
@@ -26,5 +27,9 @@ QuadVertex shade_point(const VertexShading& s, const glm::dvec3& p, Face face);
 // exactly at the image edge. Every vertex lies in [0, width] x [0, height].
 void tessellate_piece(const Scene& scene, const Light& light, int width, int height, const TessOptions& tess,
                       HighlightPiece* piece);
+// The same for all pieces of one beam (one window) at once: pieces on two faces that meet at a
+// room edge cut it at the same azimuths, so their quads share the vertices along it (no crack).
+void tessellate_pieces(const Scene& scene, const Light& light, int width, int height, const TessOptions& tess,
+                       std::span<HighlightPiece> pieces);
 
 } // namespace pl
