@@ -116,7 +116,9 @@ public:
             *error = std::string("gpio: epoll_ctl: ") + std::strerror(errno);
             return fail();
         }
-        have_seqno_ = false;
+        // The kernel numbers a request's events from 1 (global_seqno), so a loss is counted
+        // from the very first event on.
+        last_seqno_ = 0;
         return true;
     }
     void close(int epfd) {
@@ -143,9 +145,9 @@ public:
             for (int k = 0; k < n; ++k) {
                 gpiod_edge_event* e = gpiod_edge_event_buffer_get_event(buffer_, static_cast<unsigned long>(k));
                 const unsigned long seq = gpiod_edge_event_get_global_seqno(e);
-                if (have_seqno_ && seq > last_seqno_ + 1) *lost += seq - last_seqno_ - 1; // kernel fifo overflow
+                // The kernel's fifo overflowed: it dropped the oldest events (linereq_put_event).
+                if (seq > last_seqno_ + 1) *lost += seq - last_seqno_ - 1;
                 last_seqno_ = seq;
-                have_seqno_ = true;
                 const unsigned off = gpiod_edge_event_get_line_offset(e);
                 LineEdge edge;
                 edge.line = off == ids_.offset[0] ? EncoderLine::a : off == ids_.offset[1] ? EncoderLine::b : EncoderLine::sw;
@@ -167,8 +169,14 @@ private:
     gpiod_chip* open_chip(const std::string& name, std::string* error) {
         if (!name.empty() && name[0] == '/') {
             gpiod_chip* chip = gpiod_chip_open(name.c_str());
-            if (!chip) *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+            if (!chip) {
+                *error = "gpio: cannot open " + name + ": " + std::strerror(errno);
+                return nullptr;
+            }
             chip_path_ = name;
+            gpiod_chip_info* info = gpiod_chip_get_info(chip);
+            num_lines_ = info ? static_cast<unsigned>(gpiod_chip_info_get_num_lines(info)) : 0;
+            if (info) gpiod_chip_info_free(info);
             return chip;
         }
         for (const std::string& path : list_gpiochips()) {
@@ -190,7 +198,11 @@ private:
         return nullptr;
     }
     bool find_line(const std::string& name, unsigned* offset, std::string* error) {
-        if (parse_offset(name, offset)) return true;
+        if (parse_offset(name, offset)) {
+            if (*offset < num_lines_) return true;
+            *error = "gpio: no line " + name + " on " + chip_path_ + " (" + std::to_string(num_lines_) + " lines)";
+            return false;
+        }
         const int off = gpiod_chip_get_line_offset_from_name(chip_, name.c_str());
         if (off < 0) {
             *error = "gpio: no line named '" + name + "'";
@@ -205,7 +217,6 @@ private:
     gpiod_edge_event_buffer* buffer_ = nullptr;
     LineIds ids_;
     unsigned num_lines_ = 0;
-    bool have_seqno_ = false;
     unsigned long last_seqno_ = 0;
 };
 #else

@@ -114,3 +114,13 @@ hwsim_write_scene() {
 hwsim_python() {
   if [ -x /usr/bin/python3 ]; then /usr/bin/python3 "$@"; else python3 "$@"; fi
 }
+
+hwsim_expect_gpiod_api() { # LOG: with HWSIM_GPIOD_API=N set (the v2 tests), the gpio backend's
+  # open line in LOG must say "libgpiod vN": the binary really ran that API, not just linked it.
+  [ -n "${HWSIM_GPIOD_API:-}" ] || return 0
+  local i
+  for i in $(seq 1 50); do grep -q "libgpiod v" "$1" 2>/dev/null && break; sleep 0.1; done
+  grep -q "libgpiod v$HWSIM_GPIOD_API" "$1" ||
+    hwsim_fail "the gpio backend did not run libgpiod v$HWSIM_GPIOD_API ($(grep -o 'libgpiod v[0-9]' "$1" | head -n 1))"
+  hwsim_note "ok: the gpio backend ran libgpiod v$HWSIM_GPIOD_API"
+}

@@ -97,3 +97,43 @@ if(TARGET panolight AND EXISTS ${CMAKE_SOURCE_DIR}/firmware_app/app/cmd_run.cpp)
   hwsim_add_test(run_gpio run_gpio.sh)
   hwsim_add_test(run_hid run_hid.sh)
 endif()
+
+# libgpiod v2 for real: a second build of panolight against libgpiod 2.x built from Debian 13's
+# own source package (scripts/hwsim/setup-gpiod2.sh; Debian 12 has only 1.6), and the GPIO tests
+# again with its binaries in the guest (they find libgpiod.so.3 through their RUNPATH).
+# hwsim.v2.build configures and builds it (CTest fixture); the tests reuse this build's drivers,
+# which do not link libgpiod. Set PANOLIGHT_HWSIM_GPIOD2_PREFIX to setup-gpiod2.sh --print-prefix.
+set(PANOLIGHT_HWSIM_GPIOD2_PREFIX "" CACHE PATH
+    "libgpiod 2.x prefix (scripts/hwsim/setup-gpiod2.sh --print-prefix): adds the hwsim.v2.* tests")
+if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 2 AND
+   TARGET hwsim_input_events)
+  set(v2_build ${CMAKE_CURRENT_BINARY_DIR}/gpiod2-build)
+  add_test(NAME hwsim.v2.build
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/hwsim/build-gpiod2.sh ${PANOLIGHT_HWSIM_GPIOD2_PREFIX}
+                   ${CMAKE_SOURCE_DIR} ${v2_build} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(hwsim.v2.build PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 1800
+                       FIXTURES_SETUP hwsim_gpiod2)
+  # The same layout as this build: the v2 binaries live at the same relative paths.
+  file(RELATIVE_PATH v2_events_rel ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hwsim_input_events)
+  set(v2_env ${hwsim_env})
+  list(FILTER v2_env EXCLUDE REGEX "^(HWSIM_INPUT_EVENTS|PANOLIGHT_BIN)=")
+  list(APPEND v2_env HWSIM_INPUT_EVENTS=${v2_build}/${v2_events_rel} HWSIM_GPIOD_API=2)
+  if(TARGET panolight)
+    get_target_property(v2_pano_dir panolight BINARY_DIR)
+    file(RELATIVE_PATH v2_pano_rel ${CMAKE_BINARY_DIR} ${v2_pano_dir}/panolight)
+    list(APPEND v2_env PANOLIGHT_BIN=${v2_build}/${v2_pano_rel})
+  endif()
+  function(hwsim_add_v2_test name script)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/v2.${name})
+    add_test(NAME hwsim.v2.${name}
+             COMMAND ${hwsim_run_guest} --timeout 420 --work ${work}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+    set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
+                         FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
+  endfunction()
+  hwsim_add_v2_test(input_gpio input_gpio.sh)
+  hwsim_add_v2_test(button_bounce button_bounce.sh)
+  if(TARGET panolight AND EXISTS ${CMAKE_SOURCE_DIR}/firmware_app/app/cmd_run.cpp)
+    hwsim_add_v2_test(run_gpio run_gpio.sh)
+  endif()
+endif()

@@ -20,26 +20,41 @@ label=panolight-sim
 
 hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
 "$drv" --label "$label" rest > /dev/null
+debounce_us=${HWSIM_DEBOUNCE_US:-20000}
+# A phase whose bounce the driver could not deliver with gaps well inside the debounce window
+# (guest time; the window runs until the line is quiet that long) says nothing about the
+# debouncer: it is run again, up to 3 times, and the lane fails if it never could be delivered
+# (the host is too loaded for this test).
+stretch_limit_us=$((debounce_us * 3 / 4))
 failures=0
 for busy in 0 30; do
-  events="$work/button-bounce-$busy.jsonl"
-  "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=${HWSIM_DEBOUNCE_US:-20000}" --events --busy-ms "$busy" \
-    --duration-ms 60000 > "$events" &
-  pid=$!
-  hwsim_wait_line_used "$label" ENC_SW 20
-  clicks=0
-  for spec in "80 2 9" "80 3 10" "300 2 11" "300 3 12"; do
-    read -r edge bounce seed <<< "$spec"
-    "$drv" --label "$label" --edge-us "$edge" --bounce "$bounce" --seed "$seed" \
-      press wait 100 release > /dev/null
-    clicks=$((clicks + 1))
-    sleep 0.3
+  for attempt in 1 2 3; do
+    events="$work/button-bounce-$busy-$attempt.jsonl"
+    "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
+      --busy-ms "$busy" --duration-ms 60000 > "$events" 2> >(tee "$work/button-bounce-reader.log" >&2) &
+    pid=$!
+    hwsim_wait_line_used "$label" ENC_SW 20
+    hwsim_expect_gpiod_api "$work/button-bounce-reader.log"
+    clicks=0
+    stretched=0
+    for spec in "80 2 9" "80 3 10" "300 2 11" "300 3 12"; do
+      read -r edge bounce seed <<< "$spec"
+      out=$("$drv" --label "$label" --edge-us "$edge" --bounce "$bounce" --seed "$seed" \
+        press wait 100 release)
+      gap=$(echo "$out" | sed -n 's/.*max_bounce_gap_us=\([0-9]*\).*/\1/p')
+      [ "${gap:-0}" -lt "$stretch_limit_us" ] || stretched=$((stretched + 1))
+      clicks=$((clicks + 1))
+      sleep 0.3
+    done
+    kill -TERM "$pid"
+    wait "$pid" || hwsim_fail "hwsim_input_events failed"
+    [ "$stretched" = 0 ] && break
+    hwsim_note "busy $busy ms, attempt $attempt: $stretched of $clicks clicks' bounce had a gap >= $stretch_limit_us us of guest time (QEMU descheduled); again"
   done
-  kill -TERM "$pid"
-  wait "$pid" || hwsim_fail "hwsim_input_events failed"
+  [ "$stretched" = 0 ] || hwsim_fail "busy $busy ms: the driver could not deliver a bounce inside the debounce window in 3 attempts (host overloaded)"
   summary=$(tail -n 1 "$events")
   if echo "$summary" | grep -q "\"presses\":$clicks,\"releases\":$clicks,"; then
-    hwsim_note "ok: busy $busy ms: $clicks bouncing clicks, $clicks presses"
+    hwsim_note "ok: busy $busy ms: $clicks bouncing clicks, $clicks presses (attempt $attempt)"
   else
     hwsim_note "busy $busy ms: $clicks bouncing clicks gave $summary"
     failures=$((failures + 1))

@@ -13,6 +13,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -211,8 +212,8 @@ public:
 
     void pause_us(long us) { advance(us); sleep_until_next(); }
     void summary() const {
-        std::printf("edges=%ld detents=%ld presses=%ld releases=%ld\n", edges_, detents_, presses_,
-                    releases_);
+        std::printf("edges=%ld detents=%ld presses=%ld releases=%ld max_bounce_gap_us=%ld\n", edges_, detents_,
+                    presses_, releases_, max_bounce_gap_us_);
     }
 
 private:
@@ -232,8 +233,17 @@ private:
         std::uniform_int_distribution<int> pick(0, options_.bounce);
         const int extra = options_.bounce > 0 ? pick(rng_) : 0;
         if (!edge(line, level, error)) return false;
+        timespec prev = next_;
         for (int i = 0; i < extra; ++i)
-            if (!edge(line, 1 - level, error) || !edge(line, level, error)) return false;
+            for (int l : {1 - level, level}) {
+                if (!edge(line, l, error)) return false;
+                // The real gap between two writes of one burst (guest time): under TCG on a
+                // loaded host QEMU can be descheduled between them, and a bounce meant to last
+                // 1.5 ms has gaps of 50 ms, which no debouncer can tell from a quick tap.
+                const long gap_us = ((next_.tv_sec - prev.tv_sec) * 1000000000L + (next_.tv_nsec - prev.tv_nsec)) / 1000;
+                max_bounce_gap_us_ = std::max(max_bounce_gap_us_, gap_us);
+                prev = next_;
+            }
         return true;
     }
 
@@ -260,6 +270,7 @@ private:
     std::mt19937 rng_;
     timespec next_{};
     long edges_ = 0, detents_ = 0, presses_ = 0, releases_ = 0;
+    long max_bounce_gap_us_ = 0; // the longest gap between two writes of one bounce burst
 };
 
 void usage(FILE* out) {

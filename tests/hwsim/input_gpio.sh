@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# input_gpio.sh (hwsim guest): panolight's own gpio backend (pl_input, libgpiod v1 here) against
+# input_gpio.sh (hwsim guest): panolight's own gpio backend (pl_input, libgpiod v1, or v2 in hwsim.v2.*) against
 # a gpio-sim encoder. hwsim_input_events runs the backend while hwsim_gpio_driver turns the
 # knob; after every phase the decoded detents must equal what was turned (so the direction is
 # right and no step is lost or invented), with clean edges and with contact bounce, and every
@@ -16,10 +16,11 @@ hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
 
 events="$work/input-gpio-events.jsonl"
 "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW" --events --duration-ms 90000 \
-  > "$events" &
+  > "$events" 2> >(tee "$work/input-gpio-reader.log" >&2) &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true' EXIT
 hwsim_wait_line_used "$label" ENC_A 20
+hwsim_expect_gpiod_api "$work/input-gpio-reader.log"
 
 sum_detents() { sed -n 's/.*"type":"rotate","detents":\(-\{0,1\}[0-9]*\).*/\1/p' "$events" |
                   awk '{ s += $1 } END { print s + 0 }'; }
