@@ -2,6 +2,7 @@
 // so a file that declares 100000 x 100000 never allocates; every OIIO error becomes one line.
 // PNGs are encoded in memory and written with checked stdio calls (a full disk is an error).
 #include "render/image_load.h"
+#include "render/exr_header_check.h"
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
@@ -80,6 +81,10 @@ bool load_image(const std::string& path, const ImageLoadOptions& options, Image*
     }
     if (st.st_size == 0) {
         *error = path + ": empty file (0 bytes)";
+        return false;
+    }
+    if (std::string why; !exr_headers_fit(path, int64_t(st.st_size), &why)) {
+        *error = path + ": corrupt or truncated image: " + why;
         return false;
     }
     QuietStderr quiet;

@@ -57,7 +57,8 @@ endfunction()
 
 # The image wrapper alone (pl_render also holds the GL passes, which the fuzzer does not need).
 pl_fuzz_instrumented_copy(pl_log)
-add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/firmware_app/render/image_load.cpp)
+add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/firmware_app/render/image_load.cpp
+            ${CMAKE_SOURCE_DIR}/firmware_app/render/exr_header_check.cpp)
 target_compile_options(pl_image_load_fuzz PRIVATE ${PL_FUZZ_COMPILE_FLAGS})
 target_link_libraries(pl_image_load_fuzz PUBLIC pl_log_fuzz pl_oiio PRIVATE pl_warnings)
 
