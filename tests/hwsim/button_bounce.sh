@@ -31,7 +31,7 @@ for busy in 0 30; do
   for attempt in 1 2 3; do
     events="$work/button-bounce-$busy-$attempt.jsonl"
     "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
-      --busy-ms "$busy" --duration-ms 60000 > "$events" 2> >(tee "$work/button-bounce-reader.log" >&2) &
+      --busy-ms "$busy" --duration-ms 60000 > "$events" 2> "$work/button-bounce-reader.log" &
     pid=$!
     hwsim_wait_line_used "$label" ENC_SW 20
     hwsim_expect_gpiod_api "$work/button-bounce-reader.log"
@@ -47,7 +47,10 @@ for busy in 0 30; do
       sleep 0.3
     done
     kill -TERM "$pid"
-    wait "$pid" || hwsim_fail "hwsim_input_events failed"
+    status=0
+    wait "$pid" || status=$?
+    cat "$work/button-bounce-reader.log" >&2
+    [ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
     [ "$stretched" = 0 ] && break
     hwsim_note "busy $busy ms, attempt $attempt: $stretched of $clicks clicks' bounce had a gap >= $stretch_limit_us us of guest time (QEMU descheduled); again"
   done

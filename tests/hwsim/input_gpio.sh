@@ -16,9 +16,10 @@ hwsim_gpio_sim_create "$label" ENC_A ENC_B ENC_SW
 
 events="$work/input-gpio-events.jsonl"
 "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW" --events --duration-ms 90000 \
-  > "$events" 2> >(tee "$work/input-gpio-reader.log" >&2) &
+  > "$events" 2> "$work/input-gpio-reader.log" &
 pid=$!
-trap 'kill "$pid" 2>/dev/null || true' EXIT
+# (a file, not a pipe through tee: the guest has no /dev/fd for process substitution)
+trap 'kill "$pid" 2>/dev/null || true; cat "$work/input-gpio-reader.log" >&2' EXIT
 hwsim_wait_line_used "$label" ENC_A 20
 hwsim_expect_gpiod_api "$work/input-gpio-reader.log"
 
