@@ -13,6 +13,7 @@ endif()
 
 option(PANOLIGHT_WERROR "Treat compiler warnings as errors" ON)
 option(PANOLIGHT_SANITIZE "Build with ASan and UBSan" OFF)
+option(PANOLIGHT_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 option(PANOLIGHT_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(PANOLIGHT_TESTS "Build the tests" ON)
 option(PANOLIGHT_BENCH "Build the Google Benchmark suites" ON)
@@ -24,6 +25,15 @@ target_compile_options(pl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
 if(PANOLIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PANOLIGHT_TSAN)
+  if(PANOLIGHT_SANITIZE)
+    message(FATAL_ERROR "PANOLIGHT_TSAN and PANOLIGHT_SANITIZE cannot be combined")
+  endif()
+  # panolight starts no threads of its own, but OpenImageIO, OpenEXR and llvmpipe do, and call
+  # back into our code or hand us their buffers: TSan checks that nothing we touch is shared.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(PkgConfig REQUIRED)
