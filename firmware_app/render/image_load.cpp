@@ -84,7 +84,7 @@ bool load_image(const std::string& path, const ImageLoadOptions& options, Image*
         return false;
     }
     if (std::string why; !exr_headers_fit(path, int64_t(st.st_size), &why)) {
-        *error = path + ": corrupt or truncated image: " + why;
+        *error = path + ": corrupt or truncated image: " + one_line(why); // names come from the file
         return false;
     }
     QuietStderr quiet;
