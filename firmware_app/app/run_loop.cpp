@@ -339,8 +339,7 @@ int run_player(const RunOptions& o) {
                                 for (const auto& b : inputs.backends) PL_INFO("input %s (reloaded)", b->name());
                             } else {
                                 PL_ERROR("%s", input_error(fresh, error).c_str());
-                                fresh.input = config.input;
-                                fresh.input.spec_key = config.input.spec_key;
+                                fresh.input = config.input; // what runs is the old spec
                                 Inputs old_inputs;
                                 if (open_inputs(config.input, *display, t_now, &old_inputs, &error)) {
                                     inputs = std::move(old_inputs);
