@@ -421,7 +421,12 @@ public:
                 lose(now_ns, out);
                 return;
             }
+            const uint64_t corrected = encoder_.button_reads_corrected();
             encoder_.button_level(sw, t_read, out);
+            if (encoder_.button_reads_corrected() != corrected)
+                PL_INFO("input: gpio %s reads %d at the end of the debounce window, not the last edge's level "
+                        "(an edge was lost below us, or came during the read; %llu so far)",
+                        config_.sw.c_str(), sw, static_cast<unsigned long long>(encoder_.button_reads_corrected()));
         }
     }
     InputHealth health() const override {

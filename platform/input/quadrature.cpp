@@ -142,6 +142,7 @@ bool ButtonDebouncer::settle(bool level, int64_t t, bool* accepted) {
     needs_read_ = false;
     have_read_ = true;
     read_at_ = t;
+    if (level != raw_) ++corrected_;
     raw_ = level;
     if (level == accepted_) return false;
     return accept(level, t, accepted);

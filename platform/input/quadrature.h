@@ -78,6 +78,8 @@ public:
     int64_t next_deadline() const { return locked_ ? lock_until_ : -1; }
     bool level() const { return accepted_; }
     uint64_t rejected() const { return rejected_; }
+    // Reads that disagreed with the last edge seen: each means an edge was lost below us.
+    uint64_t corrected_by_read() const { return corrected_; }
 
 private:
     bool accept(bool level, int64_t t, bool* accepted);
@@ -91,6 +93,7 @@ private:
     int64_t lock_until_ = 0;
     int64_t read_at_ = 0; // the last settle()'s time: older edges are history
     uint64_t rejected_ = 0;
+    uint64_t corrected_ = 0;
 };
 
 // press / release / long_press from a clean (debounced) button level.
@@ -139,6 +142,7 @@ public:
     // level (0/1, before active-low) to button_level, stamped just before the read.
     bool button_needs_read() const { return config_.has_button && debouncer_.needs_read(); }
     void button_level(int sw, int64_t t, std::vector<InputEvent>* out);
+    uint64_t button_reads_corrected() const { return debouncer_.corrected_by_read(); }
     const QuadratureDecoder& decoder() const { return decoder_; }
     uint64_t bounces_rejected() const { return decoder_.bounces() + debouncer_.rejected(); }
 

@@ -50,6 +50,7 @@ for busy in 0 30; do
     status=0
     wait "$pid" || status=$?
     cat "$work/button-bounce-reader.log" >&2
+    lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-reader.log" || true)
     [ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
     [ "$stretched" = 0 ] && break
     hwsim_note "busy $busy ms, attempt $attempt: $stretched of $clicks clicks' bounce had a gap >= $stretch_limit_us us of guest time (QEMU descheduled); again"
@@ -57,7 +58,7 @@ for busy in 0 30; do
   [ "$stretched" = 0 ] || hwsim_fail "busy $busy ms: the driver could not deliver a bounce inside the debounce window in 3 attempts (host overloaded)"
   summary=$(tail -n 1 "$events")
   if echo "$summary" | grep -q "\"presses\":$clicks,\"releases\":$clicks,"; then
-    hwsim_note "ok: busy $busy ms: $clicks bouncing clicks, $clicks presses (attempt $attempt)"
+    hwsim_note "ok: busy $busy ms: $clicks bouncing clicks, $clicks presses (attempt $attempt; the SW read corrected a lost edge $lost_sw times)"
   else
     hwsim_note "busy $busy ms: $clicks bouncing clicks gave $summary"
     failures=$((failures + 1))

@@ -269,6 +269,7 @@ namespace {
 struct LostEdgeRun {
     std::vector<InputEvent> events;
     bool asked_for_read = false;
+    uint64_t corrected = 0;
 };
 LostEdgeRun bouncing_release_with_lost_last_edge(bool read_at_window_end) {
     EncoderConfig c;
@@ -292,6 +293,7 @@ LostEdgeRun bouncing_release_with_lost_last_edge(bool read_at_window_end) {
     if (run.asked_for_read) core.button_level(1, t0 + 5'900'100, &run.events); // the line's real level
     core.poll(t0 + 50'000'000, &run.events);
     if (core.button_needs_read()) core.button_level(1, t0 + 50'000'000, &run.events);
+    run.corrected = core.button_reads_corrected();
     return run;
 }
 } // namespace
@@ -299,6 +301,7 @@ LostEdgeRun bouncing_release_with_lost_last_edge(bool read_at_window_end) {
 TEST(ButtonDebouncer, LostLastEdgeOfABouncingReleaseIsOneReleaseWithAReadAtTheWindowEnd) {
     const LostEdgeRun run = bouncing_release_with_lost_last_edge(true);
     EXPECT_TRUE(run.asked_for_read);
+    EXPECT_EQ(run.corrected, 1u); // the read disagreed with the last edge once: the lost one
     ASSERT_EQ(run.events.size(), 2u);
     EXPECT_EQ(run.events[0].type, InputEventType::press);
     EXPECT_EQ(run.events[1].type, InputEventType::release);
