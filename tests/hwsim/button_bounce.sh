@@ -64,5 +64,35 @@ for busy in 0 30; do
     failures=$((failures + 1))
   fi
 done
+
+# Lost edges for real: the reader sleeps 600 ms after each wake-up (a stalled frame) while one
+# press bounces 12 times (25 edges). libgpiod v1's kernel queue keeps 16 events per line and
+# drops the rest, so the last edge the backend sees (the 16th) says "released" while the line is
+# pressed: only the read at the window's end gets it right. (v2: a 1024-event buffer and the
+# kernel's own debounce; nothing is lost, the click must still be one.)
+events="$work/button-bounce-stall.jsonl"
+"$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
+  --busy-ms 600 --duration-ms 60000 > "$events" 2> "$work/button-bounce-reader.log" &
+pid=$!
+hwsim_wait_line_used "$label" ENC_SW 20
+sleep 1
+for k in 1 2; do
+  "$drv" --label "$label" --edge-us 80 --bounce-exact 12 press wait 1500 release > /dev/null
+  sleep 1.5
+done
+kill -TERM "$pid"
+status=0
+wait "$pid" || status=$?
+cat "$work/button-bounce-reader.log" >&2
+[ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
+lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-reader.log" || true)
+summary=$(tail -n 1 "$events")
+if echo "$summary" | grep -q '"presses":2,"releases":2,'; then
+  hwsim_note "ok: stalled 600 ms: 2 clicks of 25 edges each, 2 presses (the SW read corrected a lost edge $lost_sw times)"
+else
+  hwsim_note "stalled 600 ms: 2 clicks of 25 edges each gave $summary (SW read corrections: $lost_sw)"
+  failures=$((failures + 1))
+fi
+
 [ "$failures" = 0 ] || hwsim_fail "bouncing clicks were not debounced to one press each"
 echo "button_bounce: PASS"

@@ -42,6 +42,7 @@ struct DriverOptions {
     long edge_us = 80;
     long detent_ms = 20;
     int bounce = 0; // at most this many extra toggle pairs per transition (random 0..bounce)
+    int bounce_exact = 0; // exactly this many (overrides bounce): e.g. to overflow v1's kfifo
     unsigned seed = 1;
     int steps = 4;        // transitions per detent: 4 (full), 2 (half), 1 (quarter)
     int rest = 3;         // rest state (A<<1 | B) for steps=4: 0b11 or 0b00
@@ -231,7 +232,7 @@ private:
 
     bool bounced_edge(LineWriter& line, int level, std::string* error) {
         std::uniform_int_distribution<int> pick(0, options_.bounce);
-        const int extra = options_.bounce > 0 ? pick(rng_) : 0;
+        const int extra = options_.bounce_exact > 0 ? options_.bounce_exact : options_.bounce > 0 ? pick(rng_) : 0;
         if (!edge(line, level, error)) return false;
         timespec prev = next_;
         for (int i = 0; i < extra; ++i)
@@ -283,6 +284,7 @@ void usage(FILE* out) {
         "  --edge-us N      time between edges (default 80; keep 50..100 on gpio-sim)\n"
         "  --detent-ms N    time between detents of one turn (default 20)\n"
         "  --bounce N       up to N extra toggle pairs per transition, random (default 0)\n"
+        "  --bounce-exact N exactly N extra toggle pairs per transition\n"
         "  --seed N         bounce random seed (default 1)\n"
         "  --steps 4|2|1    transitions per detent (default 4)\n"
         "  --rest 11|00     rest state of A,B (default 11)\n"
@@ -332,6 +334,7 @@ int main(int argc, char** argv) {
         else if (flag == "--edge-us") options.edge_us = number("--edge-us");
         else if (flag == "--detent-ms") options.detent_ms = number("--detent-ms");
         else if (flag == "--bounce") options.bounce = static_cast<int>(number("--bounce"));
+        else if (flag == "--bounce-exact") options.bounce_exact = static_cast<int>(number("--bounce-exact"));
         else if (flag == "--seed") options.seed = static_cast<unsigned>(number("--seed"));
         else if (flag == "--steps") {
             options.steps = static_cast<int>(number("--steps"));
