@@ -410,7 +410,9 @@ public:
         if (GpioLines::needs_merge) merge_line_edges(&pending_, read_start - kMergeWindowNs, &ready);
         else ready.swap(pending_);
         for (const LineEdge& e : ready) encoder_.edge(e.line, e.level, e.t_ns, out);
-        encoder_.poll(now_ns, out);
+        // Timers only up to the oldest edge still held back: a debounce window must not end
+        // before chatter stamped inside it has been fed (it would then count as a new press).
+        encoder_.poll(pending_.empty() ? now_ns : std::min(now_ns, pending_.front().t_ns - 1), out);
         // A debounce window ended: the button's level is what the line reads now, not the last
         // edge we saw (edges get lost below us). Not while SW edges are held back by the v1
         // merge: they belong before the read, and the next dispatch (their horizon) reads.

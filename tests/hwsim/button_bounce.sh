@@ -30,11 +30,12 @@ failures=0
 for busy in 0 30; do
   for attempt in 1 2 3; do
     events="$work/button-bounce-$busy-$attempt.jsonl"
+    reader_log="$work/button-bounce-$busy-$attempt-reader.log"
     "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
-      --busy-ms "$busy" --duration-ms 60000 > "$events" 2> "$work/button-bounce-reader.log" &
+      --busy-ms "$busy" --duration-ms 60000 > "$events" 2> "$reader_log" &
     pid=$!
     hwsim_wait_line_used "$label" ENC_SW 20
-    hwsim_expect_gpiod_api "$work/button-bounce-reader.log"
+    hwsim_expect_gpiod_api "$reader_log"
     clicks=0
     stretched=0
     for spec in "80 2 9" "80 3 10" "300 2 11" "300 3 12"; do
@@ -49,8 +50,8 @@ for busy in 0 30; do
     kill -TERM "$pid"
     status=0
     wait "$pid" || status=$?
-    cat "$work/button-bounce-reader.log" >&2
-    lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-reader.log" || true)
+    cat "$reader_log" >&2
+    lost_sw=$(grep -c 'an edge was lost below us' "$reader_log" || true)
     [ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
     [ "$stretched" = 0 ] && break
     hwsim_note "busy $busy ms, attempt $attempt: $stretched of $clicks clicks' bounce had a gap >= $stretch_limit_us us of guest time (QEMU descheduled); again"
@@ -72,7 +73,7 @@ done
 # kernel's own debounce; nothing is lost, the click must still be one.)
 events="$work/button-bounce-stall.jsonl"
 "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
-  --busy-ms 600 --duration-ms 60000 > "$events" 2> "$work/button-bounce-reader.log" &
+  --busy-ms 600 --duration-ms 60000 > "$events" 2> "$work/button-bounce-stall-reader.log" &
 pid=$!
 hwsim_wait_line_used "$label" ENC_SW 20
 sleep 1
@@ -83,9 +84,9 @@ done
 kill -TERM "$pid"
 status=0
 wait "$pid" || status=$?
-cat "$work/button-bounce-reader.log" >&2
+cat "$work/button-bounce-stall-reader.log" >&2
 [ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
-lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-reader.log" || true)
+lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-stall-reader.log" || true)
 summary=$(tail -n 1 "$events")
 if echo "$summary" | grep -q '"presses":2,"releases":2,'; then
   hwsim_note "ok: stalled 600 ms: 2 clicks of 25 edges each, 2 presses (the SW read corrected a lost edge $lost_sw times)"
