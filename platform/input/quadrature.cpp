@@ -112,7 +112,7 @@ bool ButtonDebouncer::feed(bool level, int64_t t, bool* accepted) {
             // contact that bounces longer than one window (seen under QEMU, where the bounce
             // of one click stretched to 7 ms) still gives one press.
             ++rejected_;
-            lock_until_ = t + debounce_ns_;
+            lock_until_ = std::max(lock_until_, t + debounce_ns_);
             return false;
         }
         // The timer was not polled yet: the window is over anyway. With reads, this edge is
