@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
         app.exit(e);
         return pl::exit_usage;
     }
-    pl::set_log_level(verbose ? pl::LogLevel::debug : quiet ? pl::LogLevel::warn : pl::LogLevel::info);
+    if (verbose || quiet) // else info, or the config's [log] level once a command reads it
+        pl::set_log_level_from_command_line(verbose ? pl::LogLevel::debug : pl::LogLevel::warn);
     for (auto& [sub, run] : runs) {
         if (sub->parsed()) {
             try {

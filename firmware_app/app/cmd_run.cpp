@@ -32,6 +32,7 @@ int run_command(const RunArgs& a) {
             return exit_failure;
         }
         for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
+        set_config_log_level(o.config.log.level);
     }
     o.config_path = cfg;
     RunOverrides& flags = o.overrides;

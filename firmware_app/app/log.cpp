@@ -7,7 +7,21 @@ namespace pl {
 namespace {
 LogLevel g_level = LogLevel::info;
 }
+bool g_level_from_command_line = false;
 void set_log_level(LogLevel level) { g_level = level; }
+void set_log_level_from_command_line(LogLevel level) {
+    g_level = level;
+    g_level_from_command_line = true;
+}
+bool set_config_log_level(const std::string& name) {
+    static const char* const names[] = {"debug", "info", "warn", "error"};
+    for (int k = 0; k < 4; ++k)
+        if (name == names[k]) {
+            if (!g_level_from_command_line) g_level = static_cast<LogLevel>(k);
+            return true;
+        }
+    return false;
+}
 LogLevel log_level() { return g_level; }
 
 void log_msg(LogLevel level, const char* fmt, ...) {

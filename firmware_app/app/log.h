@@ -7,6 +7,10 @@
 namespace pl {
 enum class LogLevel { debug = 0, info = 1, warn = 2, error = 3 };
 void set_log_level(LogLevel level);
+// The config file's [log] level: applied unless the command line chose a level (-v / -q), which
+// wins. `name` is debug, info, warn or error (the config loader checked it); false otherwise.
+bool set_config_log_level(const std::string& name);
+void set_log_level_from_command_line(LogLevel level);
 LogLevel log_level();
 void log_msg(LogLevel level, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 // Text from a library (a parser's description, say) made fit for a one-line message: a newline

@@ -318,6 +318,7 @@ int run_player(const RunOptions& o) {
                         Config loaded;
                         if (load_config(o.config_path, &loaded, &errors, &warnings)) {
                             for (const std::string& w : warnings) PL_WARN("%s", w.c_str());
+                            set_config_log_level(loaded.log.level);
                             apply_overrides(o.overrides, &loaded);
                             keep_display(config.display, loaded, &loaded.display);
                             fresh = loaded;

@@ -15,3 +15,8 @@ foreach(c live bad device)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_reload.py $<TARGET_FILE:panolight> ${c})
   set_tests_properties(sim_reload_${c} PROPERTIES LABELS sim TIMEOUT 300)
 endforeach()
+
+# The config's [log] level applies; -v / -q on the command line win.
+add_test(NAME sim_log_level
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log_level.sh $<TARGET_FILE:panolight> ${CMAKE_CURRENT_BINARY_DIR}/log_level)
+set_tests_properties(sim_log_level PROPERTIES LABELS sim TIMEOUT 120)
