@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.time_origin_ns = 0;
     auto input = pl::open_input("mock:" + file.path(), options, &error);
     if (!input) {
-        // The backend checks more than the parser (a descriptor with no input fields): still
-        // one line naming the file.
+        // The backend checks more than the parser (the parser checks a descriptor's syntax and
+        // fields; the knob decoder also wants a Dial or volume usages): still one line naming the file.
         pl::fuzz::check_error_line(error, file.path());
         return 0;
     }
