@@ -18,7 +18,7 @@ done
 # Build tools and libraries (-dev), the Mesa runtime for headless EGL (llvmpipe), Xvfb for the
 # X11 tests, and the tools the tests and content generator use.
 packages=(
-  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev ccache
   libegl-dev libgles-dev libgbm-dev libdrm-dev libegl-mesa0 libgl1-mesa-dri libgles2
   libopenimageio-dev openimageio-tools libglm-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev

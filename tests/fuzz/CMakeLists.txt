@@ -9,7 +9,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PANOLIGHT_FUZZ needs clang (libFuzzer): use `cmake --preset fuzz`")
 endif()
 
-set(PANOLIGHT_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in its CTest test")
+set(PANOLIGHT_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs in its CTest test")
 set(PL_FUZZ_SANITIZE address,undefined)
 set(PL_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${PL_FUZZ_SANITIZE} -fno-sanitize-recover=all
     -fno-omit-frame-pointer -g)
