@@ -1,6 +1,6 @@
 // gl_program.cpp: GL capability query and shader program building (see gl_program.h).
 #include "render/gl_program.h"
-#include <GLES3/gl3.h>
+#include <GLES3/gl32.h>
 #include <GLES2/gl2ext.h>
 #include <cstdio>
 #include <cstdlib>
@@ -177,12 +177,24 @@ bool GlProgram::build(const GlCaps& caps, const std::vector<std::string>& vertex
 
 int GlProgram::uniform(const char* name) const { return glGetUniformLocation(program_, name); }
 
+std::string gl_error_text(const char* what, unsigned error, unsigned reset_status) {
+    if (error == GL_NO_ERROR) return {};
+    if (error == GL_CONTEXT_LOST) {
+        const char* cause = reset_status == GL_GUILTY_CONTEXT_RESET     ? "caused by this context"
+                            : reset_status == GL_INNOCENT_CONTEXT_RESET ? "caused elsewhere"
+                                                                        : "cause unknown";
+        return std::string(what) + ": GL context lost: the GPU was reset (" + cause + ")";
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "0x%04x", error);
+    return std::string(what) + ": GL error " + buf;
+}
+
 std::string gl_error_message(const char* what) {
     const GLenum e = glGetError();
-    if (e == GL_NO_ERROR) return {};
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "0x%04x", e);
-    return std::string(what) + ": GL error " + buf;
+    // Only a robust context (egl_context.cpp) reports GL_CONTEXT_LOST, and then the reset status
+    // query is there too (GLES 3.2 core, or EXT/KHR_robustness through the same entry point).
+    return gl_error_text(what, e, e == GL_CONTEXT_LOST ? glGetGraphicsResetStatus() : GL_NO_ERROR);
 }
 
 } // namespace pl

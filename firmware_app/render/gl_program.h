@@ -50,5 +50,8 @@ private:
 
 // A GL error since the last call, as "what: GL error 0x0502", or empty.
 std::string gl_error_message(const char* what);
+// The message for GL error `error` (GL_NO_ERROR: ""); GL_CONTEXT_LOST names the reset's cause
+// from `reset_status` (glGetGraphicsResetStatus). Separate so that tests can feed it a reset.
+std::string gl_error_text(const char* what, unsigned error, unsigned reset_status);
 
 } // namespace pl

@@ -2,6 +2,8 @@
 #include "display/egl_context.h"
 #include <GLES2/gl2.h>
 #include <cstring>
+#include <iterator>
+#include <vector>
 #include "app/log.h"
 
 namespace pl {
@@ -103,15 +105,29 @@ bool egl_choose_config(EGLDisplay display, EGLint surface_type, EGLint native_vi
 EGLContext egl_create_gles_context(EGLDisplay display, EGLConfig config, std::string* error) {
     const char* exts = eglQueryString(display, EGL_EXTENSIONS);
     const bool create_context = has_extension(exts, "EGL_KHR_create_context");
-    if (create_context) {
-        const EGLint es3[] = {EGL_CONTEXT_MAJOR_VERSION_KHR, 3, EGL_NONE};
-        EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, es3);
-        if (ctx != EGL_NO_CONTEXT) return ctx;
+    // Robustness where the driver has it: after a GPU reset every GL call fails with
+    // GL_CONTEXT_LOST instead of doing something undefined, so the renderer's error checks see
+    // it and the player exits for systemd to restart it (docs/reliability.md).
+    const bool robust = has_extension(exts, "EGL_EXT_create_context_robustness");
+    for (const bool with_reset : {robust, false}) {
+        const EGLint reset[] = {EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY_EXT, EGL_LOSE_CONTEXT_ON_RESET_EXT};
+        auto attribs = [&](EGLint key, EGLint version) {
+            std::vector<EGLint> a = {key, version};
+            if (with_reset) a.insert(a.end(), std::begin(reset), std::end(reset));
+            a.push_back(EGL_NONE);
+            return a;
+        };
+        EGLContext ctx = EGL_NO_CONTEXT;
+        if (create_context) ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs(EGL_CONTEXT_MAJOR_VERSION_KHR, 3).data());
+        if (ctx == EGL_NO_CONTEXT) ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs(EGL_CONTEXT_CLIENT_VERSION, 2).data());
+        if (ctx != EGL_NO_CONTEXT) {
+            PL_DEBUG("EGL context: %s", with_reset ? "robust (lose context on reset)" : "no reset notification");
+            return ctx;
+        }
+        if (!with_reset) break;
     }
-    const EGLint es2[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
-    EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, es2);
-    if (ctx == EGL_NO_CONTEXT) *error = egl_failure("eglCreateContext (GLES 3 and GLES 2)");
-    return ctx;
+    *error = egl_failure("eglCreateContext (GLES 3 and GLES 2)");
+    return EGL_NO_CONTEXT;
 }
 
 void log_gl_context(const char* backend) {
