@@ -18,6 +18,16 @@ option(PANOLIGHT_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(PANOLIGHT_TESTS "Build the tests" ON)
 option(PANOLIGHT_BENCH "Build the Google Benchmark suites" ON)
 
+# A compiler cache, where Debian's ccache is installed: CI and developers rebuild the same
+# sources in several presets and clones. Paths are made relative to the source tree so that a
+# fresh clone in another folder hits the cache too (CCACHE_BASEDIR, no cwd in the hash).
+find_program(PANOLIGHT_CCACHE ccache)
+if(PANOLIGHT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${PANOLIGHT_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_C_COMPILER_LAUNCHER})
+endif()
+
 # Warnings for our own targets only (never for system headers).
 add_library(pl_warnings INTERFACE)
 target_compile_options(pl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
