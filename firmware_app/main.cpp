@@ -1,8 +1,13 @@
 // main.cpp: the `panolight` program. Parses the command line and runs one subcommand;
 // the subcommands live in app/cmd_*.cpp and register themselves (app/command.h).
+// -v, -q and --help may stand before or after the command (`panolight run -v`): a subcommand
+// hands the options it does not know up to the main parser (CLI11's fallthrough).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <string>
 #include <vector>
 #include "app/command.h"
 #include "app/log.h"
@@ -13,21 +18,99 @@ std::vector<CommandInfo>& command_table() {
     static std::vector<CommandInfo> table;
     return table;
 }
+
+struct Conflict {
+    CLI::Option* a;
+    CLI::Option* b;
+    std::string why;
+    std::function<bool()> when;
+};
+std::vector<Conflict>& conflict_table() {
+    static std::vector<Conflict> table;
+    return table;
+}
+
+// "bench, check-config, ...": the registered commands, sorted (registration order is link order).
+std::string command_list() {
+    std::vector<std::string> names;
+    for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+// The command word: the first argument that is not an option (the main parser has flags only,
+// so no option takes the next word). Null when there is none before a "--" or the end.
+const char* command_word(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--") == 0) return nullptr;
+        if (argv[i][0] != '-') return argv[i];
+    }
+    return nullptr;
+}
+
+bool is_command(const char* word) {
+    for (const CommandInfo& c : command_table())
+        if (std::strcmp(c.name, word) == 0) return true;
+    return false;
+}
+
+bool asks_for_help_or_version(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        for (const char* f : {"-h", "--help", "--help-all", "--version"})
+            if (std::strcmp(argv[i], f) == 0) return true;
+    return false;
+}
+
+// "--method quads": the option's name, and for an option with a value the one in force.
+std::string name_with_value(const CLI::Option& o) {
+    std::string s = o.get_name();
+    if (o.get_type_size() == 0) return s;
+    const std::string v = o.count() ? o.results().back() : o.get_default_str();
+    return v.empty() ? s : s + " " + v;
+}
+
+// The first contradiction on the parsed line, as one line; empty when there is none.
+std::string find_conflict(const std::string& command) {
+    for (const Conflict& c : conflict_table()) {
+        if (c.a->count() == 0 || !(c.when ? c.when() : c.b->count() > 0)) continue;
+        return command + ": " + c.a->get_name() + " and " + (c.when ? name_with_value(*c.b) : c.b->get_name()) +
+               " contradict each other: " + c.why;
+    }
+    return {};
+}
 } // namespace
+
 bool register_command(const CommandInfo& info) {
     command_table().push_back(info);
     return true;
 }
 const std::vector<CommandInfo>& registered_commands() { return command_table(); }
+
+void forbid_together(CLI::Option* a, CLI::Option* b, std::string why, std::function<bool()> when) {
+    conflict_table().push_back({a, b, std::move(why), std::move(when)});
+}
 } // namespace pl
 
 int main(int argc, char** argv) {
+    // An unknown command is named as such, before CLI11 would call it a stray argument (or, with
+    // --help, print the main help and exit 0).
+    if (const char* word = pl::command_word(argc, argv); word && !pl::is_command(word)) {
+        PL_ERROR("unknown command '%s' (commands: %s)", word, pl::command_list().c_str());
+        return pl::exit_usage;
+    } else if (!word && !pl::asks_for_help_or_version(argc, argv)) {
+        PL_ERROR("no command given (commands: %s; see panolight --help)", pl::command_list().c_str());
+        return pl::exit_usage;
+    }
+
     CLI::App app{"panolight: kiosk panorama player with a sun patch that follows a knob"};
     app.set_version_flag("--version", std::string("panolight ") + PANOLIGHT_VERSION);
     app.require_subcommand(1);
+    app.fallthrough(); // inherited by every subcommand: `panolight run -v` reaches -v here
     bool verbose = false, quiet = false;
-    app.add_flag("-v,--verbose", verbose, "Debug logging");
-    app.add_flag("-q,--quiet", quiet, "Warnings and errors only");
+    CLI::Option* v = app.add_flag("-v,--verbose", verbose, "Debug logging");
+    CLI::Option* q = app.add_flag("-q,--quiet", quiet, "Warnings and errors only");
 
     std::vector<std::pair<CLI::App*, pl::CommandRun>> runs;
     for (const pl::CommandInfo& c : pl::registered_commands()) {
@@ -43,13 +126,28 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        // One line in the shape of every other error, naming the command.
+        const std::vector<CLI::App*> subs = app.get_subcommands();
+        const std::string what = pl::one_line(e.what());
+        if (subs.empty())
+            PL_ERROR("%s (see panolight --help)", what.c_str());
+        else
+            PL_ERROR("%s: %s (see panolight %s --help)", subs.front()->get_name().c_str(), what.c_str(),
+                     subs.front()->get_name().c_str());
+        return pl::exit_usage;
+    }
+    if (verbose && quiet) {
+        PL_ERROR("%s and %s contradict each other: give one log level", v->get_name().c_str(), q->get_name().c_str());
         return pl::exit_usage;
     }
     if (verbose || quiet) // else info, or the config's [log] level once a command reads it
         pl::set_log_level_from_command_line(verbose ? pl::LogLevel::debug : pl::LogLevel::warn);
     for (auto& [sub, run] : runs) {
         if (sub->parsed()) {
+            if (const std::string c = pl::find_conflict(sub->get_name()); !c.empty()) {
+                PL_ERROR("%s", c.c_str());
+                return pl::exit_usage;
+            }
             try {
                 return run();
             } catch (const std::exception& e) {

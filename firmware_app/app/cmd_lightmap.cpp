@@ -34,7 +34,6 @@ int run_lightmap(const LightmapArgs& a) {
     if (!parse_method(a.method, &o.method)) return usage("--method '" + a.method + "': paper, quads or exact");
     int w = 0, h = 0;
     if (!parse_size(a.size, &w, &h)) return usage("--size '" + a.size + "': expected WxH");
-    if (!a.sun.empty() && !a.point.empty()) return usage("give at most one of --sun and --point");
     if (!parse_window_alpha(a.window_alpha, &o.window_alpha))
         return usage("--window-alpha '" + a.window_alpha + "': none, mullions or soft");
     o.mask = a.mask;
@@ -86,15 +85,21 @@ int run_lightmap(const LightmapArgs& a) {
 CommandRun setup_lightmap(CLI::App& sub) {
     auto a = std::make_shared<LightmapArgs>();
     sub.add_option("--scene", a->scene, "Scene file (TOML)")->required();
-    sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
-    sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
-    sub.add_option("--method", a->method, "paper, quads or exact")->required();
+    auto* sun = sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
+    auto* point = sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
+    auto* method = sub.add_option("--method", a->method, "paper, quads or exact")->required();
     sub.add_option("--size", a->size, "Light map WxH (the panorama's projection and extent)")->required();
     sub.add_flag("--mask", a->mask, "8-bit mask: 255 where a texel centre is lit, else 0");
     sub.add_option("--out", a->out, "Output PNG")->required();
     sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
-    sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
-    sub.add_option("--tess", a->tess, "quads: fixed tessellation level (0 = adaptive)");
+    auto* sun_disc = sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
+    auto* tess = sub.add_option("--tess", a->tess, "quads: fixed tessellation level (0 = adaptive)");
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    forbid_together(sun, point, "one light at a time");
+    forbid_together(sun_disc, point, "a point light has no disc");
+    forbid_together(sun_disc, method, "the sun's disc softens the exact method's edges only",
+                    [a] { return a->method != "exact"; });
+    forbid_together(tess, method, "only the quads method tessellates", [a] { return a->method != "quads"; });
     return [a]() { return run_lightmap(*a); };
 }
 

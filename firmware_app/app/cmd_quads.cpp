@@ -108,10 +108,6 @@ int run_quads(const QuadsOptions& o) {
     }
     Light light;
     double v[3];
-    if (!o.sun.empty() && !o.point.empty()) {
-        PL_ERROR("give --sun or --point, not both");
-        return exit_usage;
-    }
     Scene scene;
     std::string error;
     if (!load_scene(o.scene, &scene, &error)) {
@@ -195,12 +191,18 @@ CommandRun setup_quads(CLI::App& sub) {
     sub.add_option("--scene", o->scene, "Scene file (TOML, see docs/scene-format.md)")->required();
     auto* sun = sub.add_option("--sun", o->sun, "Sun azimuth,elevation in degrees (overrides the scene's light)");
     auto* point = sub.add_option("--point", o->point, "Point light x,y,z in metres (overrides the scene's light)");
-    sun->excludes(point);
-    point->excludes(sun);
-    sub.add_option("--method", o->method, "paper, quads (default) or exact (polygons only)");
-    sub.add_option("--tess", o->tess, "Fixed subdivision level per slice (0: adaptive, the default)");
-    sub.add_option("--max-error", o->max_error, "Adaptive tessellation: largest chord error in pixels (default 0.2)");
+    auto* method = sub.add_option("--method", o->method, "paper, quads (default) or exact (polygons only)");
+    method->capture_default_str();
+    auto* tess = sub.add_option("--tess", o->tess, "Fixed subdivision level per slice (0: adaptive, the default)");
+    auto* max_error =
+        sub.add_option("--max-error", o->max_error, "Adaptive tessellation: largest chord error in pixels (default 0.2)");
     sub.add_option("--size", o->size, "Panorama size WxH (default: the image's own size, else 2048x512)");
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    forbid_together(sun, point, "one light at a time");
+    forbid_together(max_error, tess, "a fixed tessellation level has no chord error to bound",
+                    [o, max_error] { return max_error->count() > 0 && o->tess > 0; });
+    for (CLI::Option* t : {tess, max_error})
+        forbid_together(t, method, "only the quads method tessellates", [o] { return o->method != "quads"; });
     return [o]() { return run_quads(*o); };
 }
 

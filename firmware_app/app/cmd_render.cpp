@@ -35,12 +35,11 @@ int usage(const std::string& msg) {
 }
 
 int run_render(const RenderArgs& a) {
-    if (a.scene.empty() == a.image.empty()) return usage("give exactly one of --scene FILE or --image FILE");
+    if (a.scene.empty() && a.image.empty()) return usage("give --scene FILE or --image FILE");
     double view[3];
     if (!parse_doubles(a.view, 3, view)) return usage("--view '" + a.view + "': expected YAW,PITCH,FOV in degrees");
     int w = 0, h = 0;
     if (!parse_size(a.size, &w, &h)) return usage("--size '" + a.size + "': expected WxH");
-    if (!a.sun.empty() && !a.point.empty()) return usage("give at most one of --sun and --point");
 
     RendererOptions ro;
     ro.max_texture_size = a.max_texture_size;
@@ -73,7 +72,6 @@ int run_render(const RenderArgs& a) {
     }
     std::optional<Light> light;
     if (!a.sun.empty() || !a.point.empty()) {
-        if (a.scene.empty()) return usage("--sun / --point need --scene (the room and its windows)");
         Light l;
         double v[3];
         if (!a.sun.empty()) {
@@ -114,9 +112,9 @@ int run_render(const RenderArgs& a) {
     if (ok) ok = renderer.set_light(light, &error);
     const Camera asked{view[0], view[1], view[2]};
     const Camera cam = renderer.clamp(asked, w, h);
-    if (ok && (cam.pitch_deg != asked.pitch_deg || cam.vfov_deg != asked.vfov_deg))
-        PL_INFO("render: view clamped to pitch %.3f fov %.3f (the panorama's vertical extent)", cam.pitch_deg,
-                cam.vfov_deg);
+    if (const std::string note = describe_view_clamp(asked, cam); ok && !note.empty())
+        PL_INFO("render: --view %s: clamped to the panorama's vertical extent, drawn at pitch %.2f fov %.2f",
+                note.c_str(), cam.pitch_deg, cam.vfov_deg);
     if (ok) ok = renderer.draw(display->framebuffer(), w, h, cam, &error);
     std::vector<unsigned char> rgba;
     if (ok) ok = read_framebuffer_rgba(*display, &rgba, &error);
@@ -133,26 +131,50 @@ int run_render(const RenderArgs& a) {
 
 CommandRun setup_render(CLI::App& sub) {
     auto a = std::make_shared<RenderArgs>();
-    sub.add_option("--scene", a->scene, "Scene file (TOML): panorama, room, windows, light");
-    sub.add_option("--image", a->image, "Panorama image (JPEG, PNG, 16-bit, EXR/HDR)");
-    sub.add_option("--projection", a->projection, "With --image: cylindrical or equirectangular");
-    sub.add_option("--top", a->top, "With --image, cylindrical: y/sqrt(x^2+z^2) at the top edge (1.5)");
-    sub.add_option("--bottom", a->bottom, "With --image, cylindrical: ... at the bottom edge (-1.5)");
+    auto* scene = sub.add_option("--scene", a->scene, "Scene file (TOML): panorama, room, windows, light");
+    auto* image = sub.add_option("--image", a->image, "Panorama image (JPEG, PNG, 16-bit, EXR/HDR)");
+    auto* projection = sub.add_option("--projection", a->projection, "With --image: cylindrical or equirectangular");
+    auto* top = sub.add_option("--top", a->top, "With --image, cylindrical: y/sqrt(x^2+z^2) at the top edge (1.5)");
+    auto* bottom = sub.add_option("--bottom", a->bottom, "With --image, cylindrical: ... at the bottom edge (-1.5)");
     sub.add_option("--view", a->view, "YAW,PITCH,FOV in degrees (azimuth of the centre, up, vertical fov)")->required();
     sub.add_option("--size", a->size, "Output WxH")->required();
     sub.add_option("--out", a->out, "Output PNG")->required();
-    sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
-    sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
-    sub.add_flag("--no-light", a->no_light, "With --scene: the photo only, no light patch");
-    sub.add_option("--method", a->method, "Light map method: paper, quads (default), exact");
+    auto* sun = sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
+    auto* point = sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
+    auto* no_light = sub.add_flag("--no-light", a->no_light, "With --scene: the photo only, no light patch");
+    auto* method = sub.add_option("--method", a->method, "Light map method: paper, quads (default), exact");
+    method->capture_default_str();
     sub.add_option("--display", a->display, "headless (default), x11, kms or auto");
-    sub.add_option("--composite", a->composite, "multiply (default: photo * (1 + gain * light)) or alpha");
-    sub.add_option("--light-gain", a->gain, "Light gain (default 2.5)");
-    sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
-    sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
-    sub.add_option("--lightmap-size", a->lightmap_size, "Light map WxH (default: panorama width up to 4096)");
+    auto* composite =
+        sub.add_option("--composite", a->composite, "multiply (default: photo * (1 + gain * light)) or alpha");
+    auto* gain = sub.add_option("--light-gain", a->gain, "Light gain (default 2.5)");
+    auto* alpha = sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
+    auto* sun_disc = sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
+    auto* lightmap_size =
+        sub.add_option("--lightmap-size", a->lightmap_size, "Light map WxH (default: panorama width up to 4096)");
     sub.add_option("--max-texture-size", a->max_texture_size, "Tile the panorama at this size (debug)");
     sub.add_option("--max-pixels", a->max_pixels, "Refuse images with more pixels (default 16384*8192)");
+
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    forbid_together(scene, image, "a scene names its own panorama image");
+    forbid_together(scene, projection, "the scene file gives the panorama's projection");
+    forbid_together(scene, top, "the scene file gives the panorama's top");
+    forbid_together(scene, bottom, "the scene file gives the panorama's bottom");
+    for (CLI::Option* edge : {top, bottom})
+        forbid_together(edge, projection, "--top and --bottom bound a cylindrical image; equirectangular spans +-90 deg",
+                        [a] { return a->projection == "equirectangular"; });
+    forbid_together(sun, point, "one light at a time");
+    for (CLI::Option* light : {sun, point}) {
+        forbid_together(light, no_light, "--no-light draws no light patch");
+        forbid_together(light, image, "a light needs --scene (the room and its windows)");
+    }
+    forbid_together(sun_disc, point, "a point light has no disc");
+    forbid_together(sun_disc, method, "the sun's disc softens the exact method's edges only",
+                    [a] { return a->method != "exact"; });
+    for (CLI::Option* shape : {method, alpha, sun_disc, composite, gain, lightmap_size}) {
+        forbid_together(shape, no_light, "--no-light draws no light patch for it to shape");
+        forbid_together(shape, image, "an --image alone has no light patch (give --scene)");
+    }
     return [a]() { return run_render(*a); };
 }
 

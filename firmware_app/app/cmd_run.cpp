@@ -73,11 +73,12 @@ CommandRun setup_run(CLI::App& sub) {
     auto a = std::make_shared<RunArgs>();
     sub.add_option("--config", a->config_path, "Config file (default /etc/panolight/panolight.toml if present)");
     sub.add_option("--scene", a->scene, "Scene file (default: the bundled brick room)");
-    sub.add_option("--display", a->display, "auto|kms|x11|headless")->check(CLI::IsMember({"auto", "kms", "x11", "headless"}));
-    sub.add_option("--input", a->input, "auto|none|keyboard|mock:FILE|gpio:...|hid:...|evdev:...");
+    auto* display = sub.add_option("--display", a->display, "auto|kms|x11|headless")
+                        ->check(CLI::IsMember({"auto", "kms", "x11", "headless"}));
+    auto* input = sub.add_option("--input", a->input, "auto|none|keyboard|mock:FILE|gpio:...|hid:...|evdev:...");
     sub.add_flag("--demo", a->demo, "Start in demo mode");
     sub.add_option("--size", a->size, "WxH of the headless framebuffer or the window");
-    sub.add_flag("--fullscreen", a->fullscreen, "X11: fullscreen window");
+    auto* fullscreen = sub.add_flag("--fullscreen", a->fullscreen, "X11: fullscreen window");
     sub.add_option("--clock", a->clock, "real | fixed:HZ (every frame advances 1/HZ s)");
     sub.add_option("--frames", a->frames, "Stop after N frames");
     sub.add_option("--duration", a->duration, "Stop after this many seconds of run-clock time");
@@ -87,8 +88,17 @@ CommandRun setup_run(CLI::App& sub) {
     sub.add_option("--fov", a->fov, "Vertical field of view, degrees")->check(CLI::Range(5.0, 150.0));
     sub.add_option("--pitch", a->pitch, "Camera pitch, degrees")->check(CLI::Range(-89.0, 89.0));
     sub.add_option("--yaw", a->yaw, "Camera yaw (added to the demo pan), degrees");
-    sub.add_option("--headless-out", a->headless_out, "Headless display: write a frame a second into DIR");
-    sub.add_flag("--stop-when-script-done", a->stop_when_done, "Mock input: stop 1 s after the script's last line");
+    auto* headless_out =
+        sub.add_option("--headless-out", a->headless_out, "Headless display: write a frame a second into DIR");
+    auto* stop = sub.add_flag("--stop-when-script-done", a->stop_when_done, "Mock input: stop 1 s after the script's last line");
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    // --display auto may end up headless or X11, so only a named backend contradicts.
+    forbid_together(fullscreen, display, "fullscreen is an X11 window's",
+                    [a] { return a->display == "headless" || a->display == "kms"; });
+    forbid_together(headless_out, display, "--headless-out writes the headless display's frames",
+                    [a] { return a->display == "x11" || a->display == "kms"; });
+    forbid_together(stop, input, "only a mock script finishes",
+                    [a] { return !a->input.empty() && a->input.rfind("mock:", 0) != 0; });
     return [a]() { return run_command(*a); };
 }
 

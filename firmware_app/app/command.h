@@ -3,9 +3,10 @@
 // Exit codes (documented in the README): 0 ok, 1 bad input or runtime failure, 2 usage error.
 #pragma once
 #include <functional>
+#include <string>
 #include <vector>
 
-namespace CLI { class App; }
+namespace CLI { class App; class Option; }
 
 namespace pl {
 
@@ -23,6 +24,13 @@ struct CommandInfo {
 
 bool register_command(const CommandInfo& info);
 const std::vector<CommandInfo>& registered_commands();
+
+// Options that contradict each other: a line that gives `a` and `b` is refused with exit 2 and
+// one line naming both and `why`, before the command runs ("panolight: error: render: --sun and
+// --no-light contradict each other: ..."). Without `when`, giving both is the contradiction;
+// with it, giving `a` while when() is true (b's value, given or its default, makes `a` pointless).
+// Every command states its pairs in its setup, next to the options; tests/cli checks each one.
+void forbid_together(CLI::Option* a, CLI::Option* b, std::string why, std::function<bool()> when = {});
 
 } // namespace pl
 

@@ -2,6 +2,7 @@
 #include "render/camera.h"
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace pl {
 namespace {
@@ -101,6 +102,20 @@ Camera clamp_camera(const PanoramaFrame& frame, const Camera& camera, double asp
     }
     c.pitch_deg = std::clamp(c.pitch_deg, lo, hi);
     return c;
+}
+
+std::string describe_view_clamp(const Camera& asked, const Camera& used) {
+    std::string out;
+    char buf[96];
+    if (used.pitch_deg != asked.pitch_deg) {
+        std::snprintf(buf, sizeof buf, "pitch %g -> %.2f", asked.pitch_deg, used.pitch_deg);
+        out = buf;
+    }
+    if (used.vfov_deg != asked.vfov_deg) {
+        std::snprintf(buf, sizeof buf, "%sfov %g -> %.2f", out.empty() ? "" : ", ", asked.vfov_deg, used.vfov_deg);
+        out += buf;
+    }
+    return out;
 }
 
 } // namespace pl

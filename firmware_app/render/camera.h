@@ -2,6 +2,7 @@
 // basis, and the clamp that keeps a cylindrical view inside the image's top and bottom.
 #pragma once
 #include <glm/glm.hpp>
+#include <string>
 #include "geometry/projection.h"
 
 namespace pl {
@@ -25,5 +26,10 @@ glm::dvec3 pixel_ray(const CameraRays& rays, int px, int py, int width, int heig
 // Limits: fov within [1, 150] degrees and pitch within [-90, 90] for equirectangular; for
 // cylindrical also no ray of the view above `top` or below `bottom` (fov first, then pitch).
 Camera clamp_camera(const PanoramaFrame& frame, const Camera& camera, double aspect);
+
+// What the clamp changed, for the one log line a caller writes ("pitch -35 -> -20.81 (the
+// panorama's vertical extent)"): empty when pitch and fov are drawn as asked. The pitch used is
+// `used.pitch_deg` (`panolight run` puts it in its trace as view_pitch_deg).
+std::string describe_view_clamp(const Camera& asked, const Camera& used);
 
 } // namespace pl

@@ -1,0 +1,234 @@
+#!/usr/bin/env python3
+"""check_cli.py PANOLIGHT WORKDIR SECTION [COMPARE_PNG]: the command line as a user types it.
+
+Sections:
+  flags          -v, -q and --help before and after the command (and among its options)
+  unknown        an unknown command: exit 2, one line naming it and the registered commands
+  contradictions every pair of contradicting options: exit 2, one line naming both; and the
+                 same line without either one is not called a contradiction
+  view_clamp     render --view on a cylindrical scene below its extent logs the pitch used,
+                 and that pitch draws the same picture without a clamp (argument 4: compare_png)
+"""
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENE = os.path.join(HERE, "..", "..", "content", "brick_room", "scene.toml")
+MISSING = "/nonexistent/panolight-cli-test"
+failures = []
+
+
+def run(args, timeout=120):
+    p = subprocess.run([PANOLIGHT] + args, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(ok, what, detail=""):
+    print(("ok   " if ok else "FAIL ") + what + ("" if ok else "\n     " + detail.replace("\n", "\n     ")))
+    if not ok:
+        failures.append(what)
+
+
+def lines(text):
+    return [l for l in text.splitlines() if l.strip()]
+
+
+def registered_commands():
+    """The commands `panolight --help` lists (CLI11's SUBCOMMANDS section)."""
+    rc, out, _ = run(["--help"])
+    assert rc == 0, "panolight --help failed"
+    names, inside = [], False
+    for l in out.splitlines():
+        if l.startswith("Subcommands:") or l.startswith("SUBCOMMANDS:"):
+            inside = True
+        elif inside and l.strip():
+            names.append(l.split()[0])
+        elif inside:
+            inside = False
+    return sorted(names)
+
+
+def section_flags(work):
+    out_png = os.path.join(work, "flags.png")
+    render = ["render", "--scene", SCENE, "--view", "0,0,60", "--size", "16x12", "--out", out_png]
+    # -v: debug lines; -q: not even the info line "render: wrote ...". Before the command, right
+    # after it, and at the end of its options.
+    for flag, want, unwanted in (("-v", "panolight: debug:", None), ("-q", None, "panolight: info:"),
+                                 ("--verbose", "panolight: debug:", None), ("--quiet", None, "panolight: info:")):
+        for where, argv in (("before", [flag] + render), ("after", render[:1] + [flag] + render[1:]),
+                            ("at the end", render + [flag])):
+            rc, _, err = run(argv)
+            good = rc == 0 and (want is None or want in err) and (unwanted is None or unwanted not in err)
+            if flag in ("-q", "--quiet"):
+                good = good and "panolight: debug:" not in err
+            check(good, "%s %s the command: %s" % (flag, where, " ".join(argv[:2])), "exit %d, stderr:\n%s" % (rc, err))
+    # The issue's case: `panolight run -v ...` as well as `panolight -v run ...`.
+    run_args = ["run", "--display", "headless", "--size", "32x24", "--input", "none", "--frames", "1",
+                "--scene", SCENE]
+    for argv in (["-v"] + run_args, run_args[:1] + ["-v"] + run_args[1:], run_args + ["-v"]):
+        rc, _, err = run(argv)
+        check(rc == 0 and "panolight: debug:" in err, "run with -v at %d" % argv.index("-v"), "exit %d:\n%s" % (rc, err))
+    # --help before and after: the command's own help, exit 0, nothing on stderr.
+    for name in registered_commands():
+        for argv in (["--help", name], [name, "--help"], ["-v", name, "-h"]):
+            rc, out, err = run(argv)
+            check(rc == 0 and re.search(r"Usage: \S+ %s\b" % re.escape(name), out) is not None and not err,
+                  "panolight %s: the %s help" % (" ".join(argv), name), "exit %d, stdout:\n%s\nstderr:\n%s" % (rc, out[:400], err))
+
+
+def section_unknown(work):
+    commands = registered_commands()
+    check(len(commands) >= 6 and "run" in commands and "render" in commands, "--help lists the commands: %s" % commands)
+    listing = "(commands: %s)" % ", ".join(commands)
+    for argv in (["frobnicate"], ["frobnicate", "x.toml"], ["frobnicate", "--help"], ["--help", "frobnicate"],
+                 ["-v", "frobnicate", "-q"], ["frobnicate", "run"]):
+        rc, out, err = run(argv)
+        want = "panolight: error: unknown command 'frobnicate' " + listing
+        check(rc == 2 and lines(err) == [want] and out == "", "panolight %s: exit 2, unknown command" % " ".join(argv),
+              "exit %d, stdout:\n%s\nstderr:\n%s" % (rc, out[:300], err))
+    for argv in ([], ["-v"], ["-q", "--verbose"]):
+        rc, out, err = run(argv)
+        check(rc == 2 and len(lines(err)) == 1 and "no command given " + listing[:-1] in err and out == "",
+              "panolight %s: exit 2, no command" % " ".join(argv), "exit %d, stdout:\n%s\nstderr:\n%s" % (rc, out[:300], err))
+    # A bad option of a known command: still one line, naming the command.
+    rc, out, err = run(["render", "--frobnicate"])
+    check(rc == 2 and len(lines(err)) == 1 and err.startswith("panolight: error: render: "),
+          "render --frobnicate: exit 2, one line naming render", "exit %d, stderr:\n%s" % (rc, err))
+
+
+def contradiction_rows(work):
+    """(line, a, b, names, controls): `line` contradicts itself through the tokens `a` and `b`; the
+    error names both of `names`. `controls` (default: line without a, line without b) must not
+    be called contradictions."""
+    out = os.path.join(work, "never.png")
+    r = ["render", "--view", "0,0,60", "--size", "8x8", "--out", out]
+    rs = r + ["--scene", MISSING + ".toml"]
+    ri = r + ["--image", MISSING + ".png", "--projection", "cylindrical"]
+    lm = ["lightmap", "--scene", MISSING + ".toml", "--size", "8x8", "--out", out]
+    qd = ["quads", "--scene", MISSING + ".toml"]
+    rn = ["run", "--config", MISSING + ".toml"]
+    rows = [
+        (rn, ["-v"], ["-q"], ("--verbose", "--quiet"), None),
+        (["-v"] + rn + ["--quiet"], ["-v"], ["--quiet"], ("--verbose", "--quiet"), None),
+        (r + ["--scene", MISSING, "--image", MISSING], ["--scene", MISSING], ["--image", MISSING],
+         ("--scene", "--image"), None),
+        (rs + ["--projection", "cylindrical"], [], ["--projection", "cylindrical"], ("--scene", "--projection"), []),
+        (rs + ["--top", "1"], [], ["--top", "1"], ("--scene", "--top"), []),
+        (rs + ["--bottom", "-1"], [], ["--bottom", "-1"], ("--scene", "--bottom"), []),
+        (r + ["--image", MISSING, "--projection", "equirectangular", "--top", "1"], ["--top", "1"], [],
+         ("--top", "--projection equirectangular"), [r + ["--image", MISSING, "--projection", "cylindrical", "--top", "1"]]),
+        (r + ["--image", MISSING, "--projection", "equirectangular", "--bottom", "-1"], ["--bottom", "-1"], [],
+         ("--bottom", "--projection equirectangular"),
+         [r + ["--image", MISSING, "--projection", "cylindrical", "--bottom", "-1"]]),
+        (rs + ["--sun", "180,30", "--point", "1,1,1"], ["--sun", "180,30"], ["--point", "1,1,1"], ("--sun", "--point"), None),
+        (rs + ["--sun", "180,30", "--no-light"], ["--sun", "180,30"], ["--no-light"], ("--sun", "--no-light"), None),
+        (rs + ["--point", "1,1,1", "--no-light"], ["--point", "1,1,1"], ["--no-light"], ("--point", "--no-light"), None),
+        (ri + ["--sun", "180,30"], ["--sun", "180,30"], [], ("--sun", "--image"), [rs + ["--sun", "180,30"]]),
+        (ri + ["--point", "1,1,1"], ["--point", "1,1,1"], [], ("--point", "--image"), [rs + ["--point", "1,1,1"]]),
+        (rs + ["--point", "1,1,1", "--sun-disc", "--method", "exact"], ["--point", "1,1,1"], [],
+         ("--sun-disc", "--point"), None),
+        (rs + ["--sun-disc"], [], [], ("--sun-disc", "--method quads"), [rs + ["--sun-disc", "--method", "exact"]]),
+        (rs + ["--sun-disc", "--method", "paper"], [], [], ("--sun-disc", "--method paper"),
+         [rs + ["--sun-disc", "--method", "exact"]]),
+    ]
+    shaping = (["--method", "exact"], ["--window-alpha", "soft"], ["--sun-disc"], ["--composite", "alpha"],
+               ["--light-gain", "3"], ["--lightmap-size", "64x16"])
+    for opt in shaping:
+        ok = [rs + opt + ["--method", "exact"]] if opt == ["--sun-disc"] else [rs + opt]
+        rows.append((rs + opt + ["--no-light"], opt, ["--no-light"], (opt[0], "--no-light"), ok))
+        rows.append((ri + opt, opt, [], (opt[0], "--image"), ok))
+    rows += [
+        (lm + ["--method", "quads", "--sun", "180,30", "--point", "1,1,1"], ["--sun", "180,30"], ["--point", "1,1,1"],
+         ("--sun", "--point"), None),
+        (lm + ["--method", "exact", "--point", "1,1,1", "--sun-disc"], ["--point", "1,1,1"], ["--sun-disc"],
+         ("--sun-disc", "--point"), None),
+        (lm + ["--method", "quads", "--sun-disc"], [], [], ("--sun-disc", "--method quads"),
+         [lm + ["--method", "exact", "--sun-disc"]]),
+        (lm + ["--method", "paper", "--tess", "4"], [], [], ("--tess", "--method paper"),
+         [lm + ["--method", "quads", "--tess", "4"]]),
+        (lm + ["--method", "exact", "--tess", "4"], [], [], ("--tess", "--method exact"),
+         [lm + ["--method", "quads", "--tess", "4"]]),
+        (qd + ["--sun", "180,30", "--point", "1,1,1"], ["--sun", "180,30"], ["--point", "1,1,1"], ("--sun", "--point"), None),
+        (qd + ["--tess", "4", "--max-error", "0.5"], ["--tess", "4"], ["--max-error", "0.5"], ("--max-error", "--tess 4"),
+         [qd + ["--tess", "0", "--max-error", "0.5"]]),
+        (qd + ["--method", "paper", "--tess", "4"], [], ["--tess", "4"], ("--tess", "--method paper"),
+         [qd + ["--method", "quads", "--tess", "4"]]),
+        (qd + ["--method", "exact", "--max-error", "0.5"], [], ["--max-error", "0.5"], ("--max-error", "--method exact"),
+         [qd + ["--method", "quads", "--max-error", "0.5"]]),
+        (rn + ["--display", "headless", "--fullscreen"], [], [], ("--fullscreen", "--display headless"),
+         [rn + ["--display", "x11", "--fullscreen"], rn + ["--display", "auto", "--fullscreen"]]),
+        (rn + ["--display", "kms", "--fullscreen"], [], [], ("--fullscreen", "--display kms"), []),
+        (rn + ["--display", "x11", "--headless-out", work], [], [], ("--headless-out", "--display x11"),
+         [rn + ["--display", "headless", "--headless-out", work], rn + ["--display", "auto", "--headless-out", work]]),
+        (rn + ["--display", "kms", "--headless-out", work], [], [], ("--headless-out", "--display kms"), []),
+        (rn + ["--input", "none", "--stop-when-script-done"], [], [], ("--stop-when-script-done", "--input none"),
+         [rn + ["--input", "mock:" + MISSING, "--stop-when-script-done"]]),
+        (rn + ["--input", "keyboard", "--stop-when-script-done"], [], [], ("--stop-when-script-done", "--input keyboard"),
+         []),
+    ]
+    return rows
+
+
+def without(line, toks):
+    if not toks:
+        return None
+    for i in range(len(line) - len(toks) + 1):
+        if line[i:i + len(toks)] == toks:
+            return line[:i] + line[i + len(toks):]
+    raise AssertionError("%s not in %s" % (toks, line))
+
+
+def section_contradictions(work):
+    rows = contradiction_rows(work)
+    pairs = set()
+    for line, a, b, (na, nb), controls in rows:
+        rc, out, err = run(line)
+        got = lines(err)
+        one = len(got) == 1 and got[0].startswith("panolight: error: ") and "contradict each other" in got[0]
+        # Both named, as whole options ("--sun" must not match "--sun-disc").
+        named = one and all(re.search(re.escape(n) + r"(?![\w-])", got[0]) for n in (na, nb))
+        check(rc == 2 and named and out == "", "%s: %s x %s" % (line[0], na, nb),
+              "exit %d, stderr:\n%s\nline: %s" % (rc, err, " ".join(line)))
+        pairs.add((line[0] if line[0] != "-v" else "run", na.split()[0], nb.split()[0]))
+        if controls is None:
+            controls = [c for c in (without(line, a), without(line, b)) if c is not None]
+        for c in controls:
+            rc, _, err = run(c)
+            check("contradict" not in err, "  control: %s" % " ".join(c[1:]), "exit %d, stderr:\n%s" % (rc, err))
+    print("%d contradicting pairs checked" % len(pairs))
+
+
+def section_view_clamp(work):
+    asked = os.path.join(work, "asked.png")
+    base = ["render", "--scene", SCENE, "--size", "64x48", "--no-light"]
+    rc, _, err = run(base + ["--view", "10,-35,80", "--out", asked])
+    m = re.search(r"panolight: info: render: --view pitch -35 -> (-?[0-9.]+): clamped .* drawn at pitch (-?[0-9.]+) fov 80\.00", err)
+    check(rc == 0 and m is not None, "render --view 10,-35,80 (cylindrical): one line with the pitch used", err)
+    if not m:
+        return
+    used = float(m.group(1))
+    check(-35 < used < 0 and abs(used - float(m.group(2))) < 1e-9, "the pitch used (%.2f) lies above the one asked" % used)
+    # The pitch the line names (0.01 inside, for its rounding) is drawn as asked, with nothing
+    # said, and gives the clamped picture; 5 degrees higher gives another (the comparison bites).
+    for delta, alike in ((0.01, True), (5.0, False)):
+        again = os.path.join(work, "pitch%+g.png" % delta)
+        rc, _, err2 = run(base + ["--view", "10,%.2f,80" % (used + delta), "--out", again])
+        check(rc == 0 and "clamped" not in err2, "--view 10,%.2f,80 is drawn as asked" % (used + delta), err2)
+        p = subprocess.run([COMPARE_PNG, asked, again, "3"], capture_output=True, text=True)
+        check((p.returncode == 0) == alike, "pitch %.2f %s the clamped view: %s" % (
+            used + delta, "gives" if alike else "differs from", (p.stdout + p.stderr).strip()))
+    # A view inside the extent: no line.
+    rc, _, err3 = run(base + ["--view", "10,0,40", "--out", again])
+    check(rc == 0 and "clamped" not in err3, "--view 10,0,40 needs no clamp and says nothing about one", err3)
+
+
+if __name__ == "__main__":
+    PANOLIGHT, work, section = sys.argv[1], sys.argv[2], sys.argv[3]
+    COMPARE_PNG = sys.argv[4] if len(sys.argv) > 4 else None
+    os.makedirs(work, exist_ok=True)
+    globals()["section_" + section](work)
+    if failures:
+        print("%d failure(s)" % len(failures))
+        sys.exit(1)
