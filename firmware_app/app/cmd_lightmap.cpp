@@ -94,7 +94,7 @@ CommandRun setup_lightmap(CLI::App& sub) {
     sub.add_option("--window-alpha", a->window_alpha, "Window alpha texture: none, mullions, soft");
     auto* sun_disc = sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
     auto* tess = sub.add_option("--tess", a->tess, "quads: fixed tessellation level (0 = adaptive)");
-    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/check_cli.py).
     forbid_together(sun, point, "one light at a time");
     forbid_together(sun_disc, point, "a point light has no disc");
     forbid_together(sun_disc, method, "the sun's disc softens the exact method's edges only",

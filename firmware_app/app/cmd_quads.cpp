@@ -197,7 +197,7 @@ CommandRun setup_quads(CLI::App& sub) {
     auto* max_error =
         sub.add_option("--max-error", o->max_error, "Adaptive tessellation: largest chord error in pixels (default 0.2)");
     sub.add_option("--size", o->size, "Panorama size WxH (default: the image's own size, else 2048x512)");
-    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/check_cli.py).
     forbid_together(sun, point, "one light at a time");
     forbid_together(max_error, tess, "a fixed tessellation level has no chord error to bound",
                     [o, max_error] { return max_error->count() > 0 && o->tess > 0; });

@@ -155,7 +155,7 @@ CommandRun setup_render(CLI::App& sub) {
     sub.add_option("--max-texture-size", a->max_texture_size, "Tile the panorama at this size (debug)");
     sub.add_option("--max-pixels", a->max_pixels, "Refuse images with more pixels (default 16384*8192)");
 
-    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/cli_test.py).
+    // Contradictions (main.cpp refuses them with one line naming both; tests/cli/check_cli.py).
     forbid_together(scene, image, "a scene names its own panorama image");
     forbid_together(scene, projection, "the scene file gives the panorama's projection");
     forbid_together(scene, top, "the scene file gives the panorama's top");
@@ -168,13 +168,13 @@ CommandRun setup_render(CLI::App& sub) {
         forbid_together(light, no_light, "--no-light draws no light patch");
         forbid_together(light, image, "a light needs --scene (the room and its windows)");
     }
-    forbid_together(sun_disc, point, "a point light has no disc");
-    forbid_together(sun_disc, method, "the sun's disc softens the exact method's edges only",
-                    [a] { return a->method != "exact"; });
     for (CLI::Option* shape : {method, alpha, sun_disc, composite, gain, lightmap_size}) {
         forbid_together(shape, no_light, "--no-light draws no light patch for it to shape");
         forbid_together(shape, image, "an --image alone has no light patch (give --scene)");
     }
+    forbid_together(sun_disc, point, "a point light has no disc");
+    forbid_together(sun_disc, method, "the sun's disc softens the exact method's edges only",
+                    [a] { return a->method != "exact"; });
     return [a]() { return run_render(*a); };
 }
 

@@ -29,7 +29,8 @@ const std::vector<CommandInfo>& registered_commands();
 // one line naming both and `why`, before the command runs ("panolight: error: render: --sun and
 // --no-light contradict each other: ..."). Without `when`, giving both is the contradiction;
 // with it, giving `a` while when() is true (b's value, given or its default, makes `a` pointless).
-// Every command states its pairs in its setup, next to the options; tests/cli checks each one.
+// Every command states its pairs in its setup, next to the options; tests/cli/check_cli.py
+// checks each one.
 void forbid_together(CLI::Option* a, CLI::Option* b, std::string why, std::function<bool()> when = {});
 
 } // namespace pl

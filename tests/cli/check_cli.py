@@ -110,8 +110,8 @@ def contradiction_rows(work):
     qd = ["quads", "--scene", MISSING + ".toml"]
     rn = ["run", "--config", MISSING + ".toml"]
     rows = [
-        (rn, ["-v"], ["-q"], ("--verbose", "--quiet"), None),
-        (["-v"] + rn + ["--quiet"], ["-v"], ["--quiet"], ("--verbose", "--quiet"), None),
+        (["-v"] + rn + ["-q"], ["-v"], ["-q"], ("--verbose", "--quiet"), None),
+        (rn[:1] + ["--quiet"] + rn[1:] + ["--verbose"], ["--quiet"], ["--verbose"], ("--verbose", "--quiet"), None),
         (r + ["--scene", MISSING, "--image", MISSING], ["--scene", MISSING], ["--image", MISSING],
          ("--scene", "--image"), None),
         (rs + ["--projection", "cylindrical"], [], ["--projection", "cylindrical"], ("--scene", "--projection"), []),
