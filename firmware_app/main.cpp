@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -20,6 +21,7 @@ std::vector<CommandInfo>& command_table() {
 }
 
 struct Conflict {
+    std::string command; // set by main once the command's setup has run
     CLI::Option* a;
     CLI::Option* b;
     std::string why;
@@ -72,13 +74,21 @@ std::string name_with_value(const CLI::Option& o) {
 }
 
 // The first contradiction on the parsed line, as one line; empty when there is none.
-std::string find_conflict(const std::string& command) {
+std::string find_conflict() {
     for (const Conflict& c : conflict_table()) {
         if (c.a->count() == 0 || !(c.when ? c.when() : c.b->count() > 0)) continue;
-        return command + ": " + c.a->get_name() + " and " + (c.when ? name_with_value(*c.b) : c.b->get_name()) +
+        return c.command + ": " + c.a->get_name() + " and " + (c.when ? name_with_value(*c.b) : c.b->get_name()) +
                " contradict each other: " + c.why;
     }
     return {};
+}
+
+// PANOLIGHT_LIST_CONTRADICTIONS=1: "COMMAND A B" per pair, so tests/cli can check that it tests
+// every one (the main parser's own pair, -v with -q, is listed as "panolight").
+void list_conflicts(const std::string& a, const std::string& b) {
+    std::printf("panolight %s %s\n", a.c_str(), b.c_str());
+    for (const Conflict& c : conflict_table())
+        std::printf("%s %s %s\n", c.command.c_str(), c.a->get_name().c_str(), c.b->get_name().c_str());
 }
 } // namespace
 
@@ -89,11 +99,31 @@ bool register_command(const CommandInfo& info) {
 const std::vector<CommandInfo>& registered_commands() { return command_table(); }
 
 void forbid_together(CLI::Option* a, CLI::Option* b, std::string why, std::function<bool()> when) {
-    conflict_table().push_back({a, b, std::move(why), std::move(when)});
+    conflict_table().push_back({"", a, b, std::move(why), std::move(when)});
 }
 } // namespace pl
 
 int main(int argc, char** argv) {
+    CLI::App app{"panolight: kiosk panorama player with a sun patch that follows a knob"};
+    app.set_version_flag("--version", std::string("panolight ") + PANOLIGHT_VERSION);
+    app.require_subcommand(1);
+    app.fallthrough(); // inherited by every subcommand: `panolight run -v` reaches -v here
+    app.footer("-v, -q and --help may also follow the command: panolight run -v ...");
+    bool verbose = false, quiet = false;
+    CLI::Option* v = app.add_flag("-v,--verbose", verbose, "Debug logging");
+    CLI::Option* q = app.add_flag("-q,--quiet", quiet, "Warnings and errors only");
+
+    std::vector<std::pair<CLI::App*, pl::CommandRun>> runs;
+    for (const pl::CommandInfo& c : pl::registered_commands()) {
+        CLI::App* sub = app.add_subcommand(c.name, c.help);
+        const size_t first = pl::conflict_table().size();
+        runs.emplace_back(sub, c.setup(*sub));
+        for (size_t i = first; i < pl::conflict_table().size(); ++i) pl::conflict_table()[i].command = c.name;
+    }
+    if (std::getenv("PANOLIGHT_LIST_CONTRADICTIONS")) {
+        pl::list_conflicts(v->get_name(), q->get_name());
+        return pl::exit_ok;
+    }
     // An unknown command is named as such, before CLI11 would call it a stray argument (or, with
     // --help, print the main help and exit 0).
     if (const char* word = pl::command_word(argc, argv); word && !pl::is_command(word)) {
@@ -104,19 +134,6 @@ int main(int argc, char** argv) {
         return pl::exit_usage;
     }
 
-    CLI::App app{"panolight: kiosk panorama player with a sun patch that follows a knob"};
-    app.set_version_flag("--version", std::string("panolight ") + PANOLIGHT_VERSION);
-    app.require_subcommand(1);
-    app.fallthrough(); // inherited by every subcommand: `panolight run -v` reaches -v here
-    bool verbose = false, quiet = false;
-    CLI::Option* v = app.add_flag("-v,--verbose", verbose, "Debug logging");
-    CLI::Option* q = app.add_flag("-q,--quiet", quiet, "Warnings and errors only");
-
-    std::vector<std::pair<CLI::App*, pl::CommandRun>> runs;
-    for (const pl::CommandInfo& c : pl::registered_commands()) {
-        CLI::App* sub = app.add_subcommand(c.name, c.help);
-        runs.emplace_back(sub, c.setup(*sub));
-    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -144,7 +161,7 @@ int main(int argc, char** argv) {
         pl::set_log_level_from_command_line(verbose ? pl::LogLevel::debug : pl::LogLevel::warn);
     for (auto& [sub, run] : runs) {
         if (sub->parsed()) {
-            if (const std::string c = pl::find_conflict(sub->get_name()); !c.empty()) {
+            if (const std::string c = pl::find_conflict(); !c.empty()) {
                 PL_ERROR("%s", c.c_str());
                 return pl::exit_usage;
             }

@@ -113,8 +113,7 @@ int run_render(const RenderArgs& a) {
     const Camera asked{view[0], view[1], view[2]};
     const Camera cam = renderer.clamp(asked, w, h);
     if (const std::string note = describe_view_clamp(asked, cam); ok && !note.empty())
-        PL_INFO("render: --view %s: clamped to the panorama's vertical extent, drawn at pitch %.2f fov %.2f",
-                note.c_str(), cam.pitch_deg, cam.vfov_deg);
+        PL_INFO("render: --view clamped to the panorama's vertical extent: %s", note.c_str());
     if (ok) ok = renderer.draw(display->framebuffer(), w, h, cam, &error);
     std::vector<unsigned char> rgba;
     if (ok) ok = read_framebuffer_rgba(*display, &rgba, &error);

@@ -5,7 +5,8 @@ Sections:
   flags          -v, -q and --help before and after the command (and among its options)
   unknown        an unknown command: exit 2, one line naming it and the registered commands
   contradictions every pair of contradicting options: exit 2, one line naming both; and the
-                 same line without either one is not called a contradiction
+                 same line without either one is not called a contradiction; and the rows here
+                 are exactly the pairs the program lists (PANOLIGHT_LIST_CONTRADICTIONS=1)
   view_clamp     render --view on a cylindrical scene below its extent logs the pitch used,
                  and that pitch draws the same picture without a clamp (argument 4: compare_png)
 """
@@ -191,25 +192,34 @@ def section_contradictions(work):
         named = one and all(re.search(re.escape(n) + r"(?![\w-])", got[0]) for n in (na, nb))
         check(rc == 2 and named and out == "", "%s: %s x %s" % (line[0], na, nb),
               "exit %d, stderr:\n%s\nline: %s" % (rc, err, " ".join(line)))
-        pairs.add((line[0] if line[0] != "-v" else "run", na.split()[0], nb.split()[0]))
+        pairs.add(("panolight" if na == "--verbose" else line[0], na.split()[0], nb.split()[0]))
         if controls is None:
             controls = [c for c in (without(line, a), without(line, b)) if c is not None]
         for c in controls:
             rc, _, err = run(c)
             check("contradict" not in err, "  control: %s" % " ".join(c[1:]), "exit %d, stderr:\n%s" % (rc, err))
     print("%d contradicting pairs checked" % len(pairs))
+    # Every pair the program knows (its own list) has a row here, and every row is one it knows.
+    p = subprocess.run([PANOLIGHT, "--help"], capture_output=True, text=True,
+                       env=dict(os.environ, PANOLIGHT_LIST_CONTRADICTIONS="1"))
+    known = {tuple(l.split()) for l in lines(p.stdout)}
+    check(p.returncode == 0 and len(known) >= 30, "the program lists %d contradicting pairs" % len(known), p.stdout)
+    check(known - pairs == set(), "every listed pair has a row here", "untested: %s" % sorted(known - pairs))
+    check(pairs - known == set(), "every row is a listed pair", "not listed: %s" % sorted(pairs - known))
 
 
 def section_view_clamp(work):
     asked = os.path.join(work, "asked.png")
     base = ["render", "--scene", SCENE, "--size", "64x48", "--no-light"]
     rc, _, err = run(base + ["--view", "10,-35,80", "--out", asked])
-    m = re.search(r"panolight: info: render: --view pitch -35 -> (-?[0-9.]+): clamped .* drawn at pitch (-?[0-9.]+) fov 80\.00", err)
+    said = [l for l in lines(err) if "clamped" in l]
+    m = re.fullmatch(r"panolight: info: render: --view clamped to the panorama's vertical extent: "
+                     r"pitch -35 -> (-?[0-9]+\.[0-9]{2})", said[0]) if len(said) == 1 else None
     check(rc == 0 and m is not None, "render --view 10,-35,80 (cylindrical): one line with the pitch used", err)
     if not m:
         return
     used = float(m.group(1))
-    check(-35 < used < 0 and abs(used - float(m.group(2))) < 1e-9, "the pitch used (%.2f) lies above the one asked" % used)
+    check(-35 < used < 0, "the pitch used (%.2f) lies above the one asked" % used)
     # The pitch the line names (0.01 inside, for its rounding) is drawn as asked, with nothing
     # said, and gives the clamped picture; 5 degrees higher gives another (the comparison bites).
     for delta, alike in ((0.01, True), (5.0, False)):
