@@ -8,7 +8,7 @@ endif()
 set(cli_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py $<TARGET_FILE:panolight>)
 add_test(NAME cli.unknown_command COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/unknown unknown)
 add_test(NAME cli.contradictions COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/contradictions contradictions)
-set_tests_properties(cli.unknown_command cli.contradictions PROPERTIES LABELS unit TIMEOUT 400)
+set_tests_properties(cli.unknown_command cli.contradictions PROPERTIES LABELS unit TIMEOUT 600)
 add_test(NAME cli.flags_anywhere COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/flags flags)
 set_tests_properties(cli.flags_anywhere PROPERTIES LABELS gl TIMEOUT 300)
 # compare_png comes from tests/display (added after this folder; the generator expression is

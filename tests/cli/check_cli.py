@@ -10,6 +10,7 @@ Sections:
   view_clamp     render --view on a cylindrical scene below its extent logs the pitch used,
                  and that pitch draws the same picture without a clamp (argument 4: compare_png)
 """
+import concurrent.futures
 import os
 import re
 import subprocess
@@ -183,9 +184,19 @@ def without(line, toks):
 
 def section_contradictions(work):
     rows = contradiction_rows(work)
+    # Each line is its own short process; run them four at a time (they exit before a display
+    # opens, so they only wait for the loader), check them in order.
+    jobs = []
+    for line, a, b, names, controls in rows:
+        if controls is None:
+            controls = [c for c in (without(line, a), without(line, b)) if c is not None]
+        jobs.append((line, names, controls))
+    with concurrent.futures.ThreadPoolExecutor(4) as pool:
+        results = [(pool.submit(run, line), [(c, pool.submit(run, c)) for c in controls])
+                   for line, _, controls in jobs]
     pairs = set()
-    for line, a, b, (na, nb), controls in rows:
-        rc, out, err = run(line)
+    for (line, (na, nb), _), (res, control_results) in zip(jobs, results):
+        rc, out, err = res.result()
         got = lines(err)
         one = len(got) == 1 and got[0].startswith("panolight: error: ") and "contradict each other" in got[0]
         # Both named, as whole options ("--sun" must not match "--sun-disc").
@@ -193,10 +204,8 @@ def section_contradictions(work):
         check(rc == 2 and named and out == "", "%s: %s x %s" % (line[0], na, nb),
               "exit %d, stderr:\n%s\nline: %s" % (rc, err, " ".join(line)))
         pairs.add(("panolight" if na == "--verbose" else line[0], na.split()[0], nb.split()[0]))
-        if controls is None:
-            controls = [c for c in (without(line, a), without(line, b)) if c is not None]
-        for c in controls:
-            rc, _, err = run(c)
+        for c, cres in control_results:
+            rc, _, err = cres.result()
             check("contradict" not in err, "  control: %s" % " ".join(c[1:]), "exit %d, stderr:\n%s" % (rc, err))
     print("%d contradicting pairs checked" % len(pairs))
     # Every pair the program knows (its own list) has a row here, and every row is one it knows.
