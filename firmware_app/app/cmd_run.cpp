@@ -92,9 +92,10 @@ CommandRun setup_run(CLI::App& sub) {
         sub.add_option("--headless-out", a->headless_out, "Headless display: write a frame a second into DIR");
     auto* stop = sub.add_flag("--stop-when-script-done", a->stop_when_done, "Mock input: stop 1 s after the script's last line");
     // Contradictions (main.cpp refuses them with one line naming both; tests/cli/check_cli.py).
-    // --display auto may end up headless or X11, so only a named backend contradicts.
-    forbid_together(fullscreen, display, "fullscreen is an X11 window's",
-                    [a] { return a->display == "headless" || a->display == "kms"; });
+    // --display auto may end up headless or X11, so only a named backend contradicts (and KMS is
+    // full screen anyway).
+    forbid_together(fullscreen, display, "the headless display has no window to fill the screen",
+                    [a] { return a->display == "headless"; });
     forbid_together(headless_out, display, "--headless-out writes the headless display's frames",
                     [a] { return a->display == "x11" || a->display == "kms"; });
     forbid_together(stop, input, "only a mock script finishes",
