@@ -1,12 +1,10 @@
 # Tests: one folder per area, each with its own CMakeLists.txt. Everything runs under CTest.
-# Labels: unit, gl, x11, gles2, sim (simulated-input runs), hwsim, fuzz, bench-quick.
-set(PANOLIGHT_TEST_DATA ${CMAKE_SOURCE_DIR}/tests/data)
-# The truth masks live beside the checkout in ../shared/truth (not copied into the project).
-get_filename_component(PANOLIGHT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
-set(PANOLIGHT_TRUTH_DIR ${PANOLIGHT_SHARED_DIR}/truth)
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(d ${test_dirs})
-  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
-    add_subdirectory(${d})
-  endif()
+# Labels: unit, gl, x11, gles2, sim (simulated-input runs), hwsim, fuzz, bench-quick, truth,
+# long (a test that takes a minute or more).
+# The POV-Ray truth cases, committed in tests/truth (rendered by scripts/make_truth.sh).
+set(PANOLIGHT_TRUTH_DIR ${CMAKE_SOURCE_DIR}/tests/truth)
+# Every folder by name: a folder renamed or lost is a configure error, not a quietly smaller suite.
+foreach(d badcontent bench config content control deploy display fuzz geometry hwsim input kms render sim
+          truth)
+  add_subdirectory(${d})
 endforeach()

@@ -109,8 +109,7 @@ else
     break
   done
   if [ -z "$image" ] || [ ! -f "$image" ]; then
-    image=/work/shared/truth/floor_sph/unlit.jpg
-    [ -f "$image" ] || image="$repo/../shared/truth/floor_sph/unlit.jpg"
+    image="$repo/tests/truth/floor_sph/unlit.jpg"
     echo "run.sh: content/brick_room has no equirectangular panorama yet; using $image"
     write_scene "$image"
   fi

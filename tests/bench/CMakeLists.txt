@@ -1,9 +1,6 @@
 # tests/bench: the benchmark suite. pl_benchsuite measures (CSV); scripts/bench/run_all.sh runs
 # it and draws the charts. Not a test of timings: bench_quick (label bench-quick) runs the
 # --quick mode and checks only that each CSV is produced and well formed.
-if(NOT TARGET pl_render OR NOT TARGET pl_display OR NOT TARGET pl_geometry)
-  return()
-endif()
 add_executable(pl_benchsuite benchsuite.cpp bench_common.cpp bench_accuracy.cpp bench_sweep.cpp bench_frame.cpp)
 target_compile_definitions(pl_benchsuite PRIVATE PANOLIGHT_TRUTH_DIR="${PANOLIGHT_TRUTH_DIR}"
                                                  PANOLIGHT_CONTENT_DIR="${PANOLIGHT_CONTENT_DIR}")

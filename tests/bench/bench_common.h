@@ -1,6 +1,6 @@
 // bench_common.h: what the benchmark suite's parts share: mask scores against a truth mask
 // (1 - IoU and the largest Chebyshev distance of a wrong texel from the true edge, wrapping at
-// the seam, as ../shared/truth/README.md defines them), medians of repeated timings, CSV
+// the seam, as docs/truth.md defines them), medians of repeated timings, CSV
 // files, and the headless GL context with an offscreen target.
 #pragma once
 #include <chrono>

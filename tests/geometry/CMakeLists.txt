@@ -27,15 +27,13 @@ if(TARGET benchmark::benchmark)
 endif()
 
 # The `panolight quads` command: JSON for a truth case, and usage errors exit 2.
-if(TARGET panolight AND EXISTS ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml)
-  add_test(NAME quads_cli_json
-           COMMAND panolight quads --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --size 1024x256)
-  set_tests_properties(quads_cli_json PROPERTIES LABELS unit
-    PASS_REGULAR_EXPRESSION "\"size\": \\[1024, 256\\].*\"face\": \"x_min\", \"window\": 0.*\"quads\": \\[\\[\\[")
-  add_test(NAME quads_cli_bad_sun
-           COMMAND ${CMAKE_COMMAND} -E env panolight_dummy=1 $<TARGET_FILE:panolight> quads
-                   --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --sun 10)
-  set_tests_properties(quads_cli_bad_sun PROPERTIES LABELS unit WILL_FAIL TRUE)
-  add_test(NAME quads_cli_missing_scene COMMAND panolight quads --scene ${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.toml)
-  set_tests_properties(quads_cli_missing_scene PROPERTIES LABELS unit WILL_FAIL TRUE)
-endif()
+add_test(NAME quads_cli_json
+         COMMAND panolight quads --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --size 1024x256)
+set_tests_properties(quads_cli_json PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\"size\": \\[1024, 256\\].*\"face\": \"x_min\", \"window\": 0.*\"quads\": \\[\\[\\[")
+add_test(NAME quads_cli_bad_sun
+         COMMAND ${CMAKE_COMMAND} -E env panolight_dummy=1 $<TARGET_FILE:panolight> quads
+                 --scene ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml --sun 10)
+set_tests_properties(quads_cli_bad_sun PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME quads_cli_missing_scene COMMAND panolight quads --scene ${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.toml)
+set_tests_properties(quads_cli_missing_scene PROPERTIES LABELS unit WILL_FAIL TRUE)

@@ -10,7 +10,6 @@ namespace {
 class OracleTruth : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(OracleTruth, MatchesPovRayMaskExactly) {
-    if (test::truth_dir().empty()) GTEST_SKIP() << "truth folder " << PANOLIGHT_TRUTH_DIR << " absent";
     Scene scene;
     test::GrayImage truth;
     std::string err;

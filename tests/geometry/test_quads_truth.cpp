@@ -14,7 +14,6 @@ namespace {
 class QuadsTruth : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(QuadsTruth, DefaultTessellationMatchesTruth) {
-    if (test::truth_dir().empty()) GTEST_SKIP() << "truth folder " << PANOLIGHT_TRUTH_DIR << " absent";
     Scene scene;
     test::GrayImage truth;
     std::string err;
@@ -35,7 +34,6 @@ TEST_P(QuadsTruth, DefaultTessellationMatchesTruth) {
 }
 
 TEST_P(QuadsTruth, PaperMethodFigures) {
-    if (test::truth_dir().empty()) GTEST_SKIP() << "truth folder " << PANOLIGHT_TRUTH_DIR << " absent";
     Scene scene;
     test::GrayImage truth;
     std::string err;

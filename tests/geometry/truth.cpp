@@ -1,17 +1,13 @@
 // truth.cpp: see truth.h (the parts without image I/O).
 #include "truth.h"
-#include <filesystem>
+#include <algorithm>
 
 namespace pl::test {
 
 const char* const kTruthCases[9] = {"straight", "corner", "floor_cyl", "floor_sph", "grazing",
                                     "point_close", "point_far", "ceiling", "corner_4k"};
 
-std::string truth_dir() {
-    const std::string d = PANOLIGHT_TRUTH_DIR;
-    std::error_code ec;
-    return std::filesystem::is_directory(d + "/straight", ec) ? d : std::string();
-}
+std::string truth_dir() { return PANOLIGHT_TRUTH_DIR; }
 
 MaskCompare compare_masks(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
     MaskCompare c;

@@ -1,4 +1,4 @@
-// truth.h: test helpers: the POV-Ray truth cases (../shared/truth), an 8-bit mask reader
+// truth.h: test helpers: the POV-Ray truth cases (tests/truth), an 8-bit mask reader
 // (OpenImageIO, test-only) and mask comparison figures.
 #pragma once
 #include <cstdint>
@@ -10,7 +10,7 @@ namespace pl::test {
 
 extern const char* const kTruthCases[9];
 
-// The truth folder (PANOLIGHT_TRUTH_DIR at build time); empty when it is absent.
+// The truth folder (PANOLIGHT_TRUTH_DIR at build time: tests/truth in the source tree).
 std::string truth_dir();
 
 struct GrayImage {
