@@ -6,6 +6,7 @@ add_library(pl_input STATIC
   hid_descriptor.cpp
   evdev_translate.cpp
   mock_script.cpp
+  reopener.cpp
   backend_mock.cpp
   backend_keyboard.cpp
   backend_missing.cpp)

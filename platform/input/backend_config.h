@@ -41,7 +41,7 @@ bool parse_gpio_config(const InputSpec& spec, const InputOptions& options, GpioC
 bool parse_hid_config(const InputSpec& spec, HidConfig* out, std::string* error);
 bool parse_evdev_config(const InputSpec& spec, EvdevConfig* out, std::string* error);
 
-// Backend constructors (input_open.cpp dispatches to them). Each returns null with *error set.
+// Backend constructors (open_input() in input_spec.cpp dispatches to them). Each returns null with *error set.
 std::unique_ptr<InputBackend> open_gpio_input(const GpioConfig& config, const InputOptions& options, std::string* error);
 std::unique_ptr<InputBackend> open_hid_input(const HidConfig& config, const InputOptions& options, std::string* error);
 std::unique_ptr<InputBackend> open_evdev_input(const EvdevConfig& config, const InputOptions& options, std::string* error);

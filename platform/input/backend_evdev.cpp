@@ -18,6 +18,7 @@
 #include "app/log.h"
 #include "input/backend_config.h"
 #include "input/evdev_translate.h"
+#include "input/reopener.h"
 
 namespace pl {
 
@@ -37,7 +38,8 @@ std::vector<std::string> list_event_nodes() {
 class EvdevInput final : public InputBackend {
 public:
     EvdevInput(const EvdevConfig& config, const InputOptions& options, int epfd)
-        : config_(config), options_(options), epfd_(epfd), translator_(long_ns()) {}
+        : config_(config), options_(options), epfd_(epfd), translator_(long_ns()),
+          reopen_(make_reopener(options.reopen_interval_ms)) {}
     ~EvdevInput() override {
         close_device();
         ::close(epfd_);
@@ -95,18 +97,13 @@ public:
     }
     const char* name() const override { return "evdev"; }
     int fd() const override { return epfd_; }
-    int64_t next_deadline_ns() const override { return dev_ ? translator_.next_deadline() : retry_at_; }
+    int64_t next_deadline_ns() const override { return dev_ ? translator_.next_deadline() : reopen_deadline(reopen_); }
     void dispatch(int64_t now_ns, std::vector<InputEvent>* out) override {
         if (!dev_) {
-            if (now_ns < retry_at_) return;
+            if (!reopen_due(reopen_, now_ns)) return;
             std::string error;
-            if (!open_device(&error)) {
-                retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
-                return;
-            }
-            ++reconnects_;
+            if (!reopen_result(reopen_, open_device(&error), now_ns, out)) return;
             PL_INFO("input: evdev knob back on %s", path_.c_str());
-            out->push_back({InputEventType::connected, 0, now_ns});
         }
         unsigned flag = LIBEVDEV_READ_FLAG_NORMAL;
         for (;;) {
@@ -132,7 +129,7 @@ public:
     InputHealth health() const override {
         InputHealth h;
         h.lost_events = translator_.lost_events();
-        h.reconnects = reconnects_;
+        h.reconnects = reopen_.reconnects;
         return h;
     }
     bool connected() const override { return dev_ != nullptr; }
@@ -155,8 +152,7 @@ private:
                 options_.reopen_interval_ms);
         close_device();
         translator_.lose(now_ns, out);
-        out->push_back({InputEventType::lost, 0, now_ns});
-        retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+        reopen_lost(reopen_, now_ns, out);
     }
     EvdevConfig config_;
     InputOptions options_;
@@ -165,8 +161,7 @@ private:
     libevdev* dev_ = nullptr;
     std::string path_, device_name_;
     EvdevTranslator translator_;
-    int64_t retry_at_ = -1;
-    uint64_t reconnects_ = 0;
+    Reopener reopen_;
 };
 
 } // namespace

@@ -19,6 +19,7 @@
 
 #include "app/log.h"
 #include "input/backend_config.h"
+#include "input/reopener.h"
 
 namespace pl {
 
@@ -355,14 +356,14 @@ private:
 class GpioInput final : public InputBackend {
 public:
     GpioInput(const GpioConfig& config, const InputOptions& options, int epfd)
-        : config_(config), options_(options), epfd_(epfd), encoder_(with_button_reads(config.encoder)) {}
+        : config_(config), options_(options), epfd_(epfd), encoder_(with_button_reads(config.encoder)),
+          reopen_(make_reopener(options.reopen_interval_ms)) {}
     ~GpioInput() override {
         lines_.close(epfd_);
         ::close(epfd_);
     }
     bool start(std::string* error) {
         if (!lines_.open(config_, options_.consumer, epfd_, error)) return false;
-        open_ = true;
         remember_node(monotonic_now_ns());
         start_encoder(monotonic_now_ns());
         PL_INFO("input: gpio encoder on %s (a=%s b=%s%s%s), %d edges/detent, libgpiod %s", config_.chip.c_str(),
@@ -373,7 +374,7 @@ public:
     const char* name() const override { return "gpio"; }
     int fd() const override { return epfd_; }
     int64_t next_deadline_ns() const override {
-        if (!open_) return retry_at_;
+        if (!reopen_.open) return reopen_deadline(reopen_);
         int64_t d = encoder_.next_deadline();
         d = d < 0 ? check_at_ : std::min(d, check_at_);
         if (!pending_.empty()) {
@@ -383,18 +384,12 @@ public:
         return d;
     }
     void dispatch(int64_t now_ns, std::vector<InputEvent>* out) override {
-        if (!open_) {
-            if (now_ns < retry_at_) return;
+        if (!reopen_.open) {
+            if (!reopen_due(reopen_, now_ns)) return;
             std::string error;
-            if (!lines_.open(config_, options_.consumer, epfd_, &error)) {
-                retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
-                return;
-            }
-            open_ = true;
+            if (!reopen_result(reopen_, lines_.open(config_, options_.consumer, epfd_, &error), now_ns, out)) return;
             remember_node(now_ns);
-            ++reconnects_;
             PL_INFO("input: gpio encoder on %s is back", config_.chip.c_str());
-            out->push_back({InputEventType::connected, 0, now_ns});
             start_encoder(now_ns);
         }
         epoll_event evs[4];
@@ -436,10 +431,10 @@ public:
         h.invalid_transitions = encoder_.decoder().invalid_transitions();
         h.bounces_rejected = encoder_.bounces_rejected();
         h.lost_events = lost_;
-        h.reconnects = reconnects_;
+        h.reconnects = reopen_.reconnects;
         return h;
     }
-    bool connected() const override { return open_; }
+    bool connected() const override { return reopen_.open; }
 
 private:
     static EncoderConfig with_button_reads(EncoderConfig c) {
@@ -482,11 +477,9 @@ private:
         PL_WARN("input: gpio encoder on %s lost (%s); retrying every %d ms", config_.chip.c_str(), std::strerror(errno),
                 options_.reopen_interval_ms);
         lines_.close(epfd_);
-        open_ = false;
         pending_.clear();
         encoder_.lose(now_ns, out);
-        out->push_back({InputEventType::lost, 0, now_ns});
-        retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+        reopen_lost(reopen_, now_ns, out);
     }
     GpioConfig config_;
     InputOptions options_;
@@ -494,14 +487,12 @@ private:
     GpioLines lines_;
     EncoderCore encoder_;
     std::vector<LineEdge> pending_;
-    bool open_ = false;
-    int64_t retry_at_ = -1;
+    Reopener reopen_;
     int64_t check_at_ = 0;
     bool node_ok_ = false;
     dev_t node_dev_ = 0;
     ino_t node_ino_ = 0;
     uint64_t lost_ = 0;
-    uint64_t reconnects_ = 0;
 };
 
 } // namespace

@@ -25,6 +25,7 @@
 
 #include "app/log.h"
 #include "input/backend_config.h"
+#include "input/reopener.h"
 
 namespace pl {
 
@@ -95,7 +96,8 @@ std::string find_device(const HidConfig& c, HidKnobKind* kind) {
 class HidInput final : public InputBackend {
 public:
     HidInput(const HidConfig& config, const InputOptions& options, int epfd)
-        : config_(config), options_(options), epfd_(epfd), buttons_(int64_t(options.long_press_ms) * 1'000'000) {}
+        : config_(config), options_(options), epfd_(epfd), buttons_(int64_t(options.long_press_ms) * 1'000'000),
+          reopen_(make_reopener(options.reopen_interval_ms)) {}
     ~HidInput() override {
         close_device();
         ::close(epfd_);
@@ -135,18 +137,13 @@ public:
     }
     const char* name() const override { return "hid"; }
     int fd() const override { return epfd_; }
-    int64_t next_deadline_ns() const override { return device_ ? buttons_.next_deadline() : retry_at_; }
+    int64_t next_deadline_ns() const override { return device_ ? buttons_.next_deadline() : reopen_deadline(reopen_); }
     void dispatch(int64_t now_ns, std::vector<InputEvent>* out) override {
         if (!device_) {
-            if (now_ns < retry_at_) return;
+            if (!reopen_due(reopen_, now_ns)) return;
             std::string error;
-            if (!open_device(&error)) {
-                retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
-                return;
-            }
-            ++reconnects_;
+            if (!reopen_result(reopen_, open_device(&error), now_ns, out)) return;
             PL_INFO("input: hid knob back on %s", path_.c_str());
-            out->push_back({InputEventType::connected, 0, now_ns});
         }
         uint8_t buf[256];
         for (;;) { // drain the doorbell first (see the top of this file)
@@ -170,7 +167,7 @@ public:
     }
     InputHealth health() const override {
         InputHealth h;
-        h.reconnects = reconnects_;
+        h.reconnects = reopen_.reconnects;
         h.reports_rejected = decoder_.counters().reports_rejected;
         return h;
     }
@@ -193,8 +190,7 @@ private:
         close_device();
         buttons_.lose(now_ns, out);
         decoder_.reset();
-        out->push_back({InputEventType::lost, 0, now_ns});
-        retry_at_ = now_ns + int64_t(options_.reopen_interval_ms) * 1'000'000;
+        reopen_lost(reopen_, now_ns, out);
     }
     HidConfig config_;
     InputOptions options_;
@@ -204,8 +200,7 @@ private:
     std::string path_;
     HidKnobDecoder decoder_;
     ButtonTracker buttons_;
-    int64_t retry_at_ = -1;
-    uint64_t reconnects_ = 0;
+    Reopener reopen_;
 };
 
 } // namespace

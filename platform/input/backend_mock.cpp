@@ -7,6 +7,7 @@
 #include "input/backend_config.h"
 #include "input/evdev_translate.h"
 #include "input/mock_script.h"
+#include "input/reopener.h"
 
 namespace pl {
 
@@ -50,11 +51,11 @@ public:
         h.invalid_transitions = encoder_.decoder().invalid_transitions();
         h.bounces_rejected = encoder_.bounces_rejected();
         h.lost_events = evdev_.lost_events();
-        h.reconnects = reconnects_;
+        h.reconnects = plug_.reconnects;
         h.reports_rejected = hid_.counters().reports_rejected;
         return h;
     }
-    bool connected() const override { return plugged_; }
+    bool connected() const override { return plug_.open; }
     bool finished() const override { return next_ >= script_.steps.size(); }
 
 private:
@@ -87,13 +88,11 @@ private:
             shorthand_.lose(t, out);
             evdev_.lose(t, out);
             hid_.reset();
-            plugged_ = false;
-            out->push_back({InputEventType::lost, 0, t});
+            reopen_lost(plug_, t, out);
             return;
         case MockStep::plug:
-            plugged_ = true;
-            ++reconnects_;
-            out->push_back({InputEventType::connected, 0, t});
+            // The script says when the device is back; the retry timer plays no part here.
+            reopen_result(plug_, true, t, out);
             start_lines(); // the decoder re-reads the levels, as the gpio backend does on reopen
             return;
         case MockStep::gpio:
@@ -101,11 +100,11 @@ private:
             if (s.line == EncoderLine::a) a_ = s.value;
             else if (s.line == EncoderLine::b) b_ = s.value;
             else sw_ = s.value;
-            if (plugged_) encoder_.edge(s.line, s.value, t, out);
+            if (plug_.open) encoder_.edge(s.line, s.value, t, out);
             return;
         default: break;
         }
-        if (!plugged_) return;
+        if (!plug_.open) return;
         switch (s.kind) {
         case MockStep::turn: out->push_back({InputEventType::rotate, s.value, t}); break;
         case MockStep::press: shorthand_.set(true, t, out); break;
@@ -126,10 +125,9 @@ private:
     ButtonTracker hid_buttons_;
     ButtonTracker shorthand_;
     EvdevTranslator evdev_;
-    bool plugged_ = true;
+    Reopener plug_; // the same lost/connected events and counter as a real backend's
     bool have_levels_ = false;
     int a_ = 0, b_ = 0, sw_ = 0;
-    uint64_t reconnects_ = 0;
 };
 
 } // namespace

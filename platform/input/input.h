@@ -21,7 +21,7 @@
 
 namespace pl {
 
-// Counters every backend keeps; the controller logs them and the overlay shows them.
+// Counters every backend keeps; the run loop logs them when they change (at most every 30 frames).
 struct InputHealth {
     uint64_t invalid_transitions = 0; // quadrature jumps where both lines changed at once
     uint64_t bounces_rejected = 0;    // contact bounces cancelled (encoder reversals, button chatter)

@@ -5,7 +5,8 @@ add_executable(test_input
   test_hid.cpp
   test_evdev.cpp
   test_mock.cpp
-  test_spec.cpp)
+  test_spec.cpp
+  test_reopener.cpp)
 target_link_libraries(test_input PRIVATE pl_input pl_warnings GTest::gtest_main)
 gtest_discover_tests(test_input TEST_PREFIX "input." PROPERTIES LABELS unit)
 
