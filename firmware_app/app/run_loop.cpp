@@ -16,6 +16,7 @@
 #include <filesystem>
 
 #include "app/frame_renderer.h"
+#include "app/install_paths.h"
 #include "app/log.h"
 #include "app/trace.h"
 #include "control/controller.h"
@@ -188,7 +189,7 @@ bool load_scene_for_run(const Config& config, Scene* scene) {
     std::string error;
     std::string path = config.scene;
     if (path.empty())
-        path = std::filesystem::exists(PANOLIGHT_INSTALLED_SCENE) ? PANOLIGHT_INSTALLED_SCENE : PANOLIGHT_SOURCE_SCENE;
+        path = bundled_scene_path();
     if (!load_scene(path, scene, &error)) {
         PL_ERROR("%s", error.c_str());
         return false;

@@ -8,7 +8,4 @@ target_link_libraries(pl_config PUBLIC pl_control PRIVATE tomlplusplus::tomlplus
 
 # The panolight executable (firmware_app/CMakeLists.txt) links pl_config for check-config and run.
 
-# The default config. With the usual prefix /usr, GNUInstallDirs maps sysconfdir to /etc.
-include(GNUInstallDirs)
-install(FILES ${CMAKE_SOURCE_DIR}/content/panolight.toml
-        DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/panolight)
+# The default config is installed by platform/deploy (its path follows the install's prefix).

@@ -1,70 +1,56 @@
-# platform/deploy: how the kiosk is installed. Install rules for the data, the systemd unit, the
-# udev rules and the sysusers.d user, and CPack's .deb. The panolight binary's own rule is in
-# firmware_app/, the default config's in firmware_app/control/. See docs/kiosk.md.
+# platform/deploy: how the kiosk is installed. Install rules for the data, the config, the
+# systemd unit, the udev rules and the sysusers.d user, and CPack's .deb. The panolight binary's
+# own rule is in firmware_app/. See docs/kiosk.md.
 #
-# For a package, configure with -DCMAKE_INSTALL_PREFIX=/usr: the unit then runs /usr/bin/panolight
-# with /etc/panolight/panolight.toml, and the system files go where Debian keeps them.
+# Every destination is relative to the prefix, or decided at install time from it
+# (install_system.cmake): `cmake --install` puts the files under the build's prefix, and CPack
+# always packages under /usr, with the unit, rules and sysusers where Debian puts them
+# (/usr/lib/systemd/system, /usr/lib/udev/rules.d, /usr/lib/sysusers.d) and the config in /etc.
 include(GNUInstallDirs)
+include(system_dirs.cmake)
 
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  set(pl_unit_default /lib/systemd/system)
-  set(pl_udev_default /lib/udev/rules.d)
-  set(pl_sysusers_default /usr/lib/sysusers.d)
-else()
-  set(pl_unit_default ${CMAKE_INSTALL_PREFIX}/lib/systemd/system)
-  set(pl_udev_default ${CMAKE_INSTALL_PREFIX}/lib/udev/rules.d)
-  set(pl_sysusers_default ${CMAKE_INSTALL_PREFIX}/lib/sysusers.d)
-endif()
-# Empty cache values follow the prefix (a cached default would stick after a prefix change).
-set(PANOLIGHT_SYSTEMD_UNIT_DIR "" CACHE PATH "where panolight.service is installed (empty: from the prefix)")
-set(PANOLIGHT_UDEV_RULES_DIR "" CACHE PATH "where 60-panolight.rules is installed (empty: from the prefix)")
-set(PANOLIGHT_SYSUSERS_DIR "" CACHE PATH "where the sysusers.d file is installed (empty: from the prefix)")
-set(pl_unit_dir ${PANOLIGHT_SYSTEMD_UNIT_DIR})
-set(pl_udev_dir ${PANOLIGHT_UDEV_RULES_DIR})
-set(pl_sysusers_dir ${PANOLIGHT_SYSUSERS_DIR})
-if(NOT pl_unit_dir)
-  set(pl_unit_dir ${pl_unit_default})
-endif()
-if(NOT pl_udev_dir)
-  set(pl_udev_dir ${pl_udev_default})
-endif()
-if(NOT pl_sysusers_dir)
-  set(pl_sysusers_dir ${pl_sysusers_default})
-endif()
-
-set(PANOLIGHT_BIN_DIR ${CMAKE_INSTALL_FULL_BINDIR})
-set(PANOLIGHT_CONFIG_DIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/panolight)
-set(PANOLIGHT_DATA_DIR ${CMAKE_INSTALL_FULL_DATADIR}/panolight)
-set(PANOLIGHT_DOC_DIR ${CMAKE_INSTALL_FULL_DOCDIR})
-configure_file(panolight.service.in ${CMAKE_CURRENT_BINARY_DIR}/panolight.service @ONLY)
-
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/panolight.service DESTINATION ${pl_unit_dir})
-install(FILES 60-panolight.rules DESTINATION ${pl_udev_dir})
-install(FILES panolight.sysusers DESTINATION ${pl_sysusers_dir} RENAME panolight.conf)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION ${PANOLIGHT_DATA_DIR}/shaders
+install(CODE "set(PL_DEPLOY_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}\")
+set(PL_DEPLOY_BINARY_DIR \"${CMAKE_CURRENT_BINARY_DIR}\")
+set(PL_CONFIG_FILE \"${CMAKE_SOURCE_DIR}/content/panolight.toml\")")
+install(SCRIPT install_system.cmake)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/shaders/ DESTINATION share/panolight/shaders
         FILES_MATCHING PATTERN "*.glsl")
 # Each bundled room as /usr/share/panolight/<room>/ (the run loop's default scene is
-# .../brick_room/scene.toml), without its generator sources (POV-Ray scene, tool) or the
-# reference renders the tests compare against: the player needs the panoramas and scene files.
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/content/ DESTINATION ${PANOLIGHT_DATA_DIR}
+# .../brick_room/scene.toml, found beside the executable), without its generator sources
+# (POV-Ray scene, tool) or the reference renders the tests compare against.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/content/ DESTINATION share/panolight
         PATTERN "src" EXCLUDE PATTERN "reference_*" EXCLUDE PATTERN "panolight.toml" EXCLUDE)
-if(EXISTS ${CMAKE_SOURCE_DIR}/docs/kiosk.md)
-  install(FILES ${CMAKE_SOURCE_DIR}/docs/kiosk.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-endif()
+install(FILES ${CMAKE_SOURCE_DIR}/docs/kiosk.md DESTINATION share/doc/panolight)
 
-# What tests/deploy checks after `cmake --install` into a DESTDIR (relative to it).
-set(PANOLIGHT_INSTALLED_FILES
-  ${PANOLIGHT_BIN_DIR}/panolight
-  ${PANOLIGHT_CONFIG_DIR}/panolight.toml
-  ${pl_unit_dir}/panolight.service
-  ${pl_udev_dir}/60-panolight.rules
-  ${pl_sysusers_dir}/panolight.conf
-  ${PANOLIGHT_DATA_DIR}/shaders/view.frag.glsl
-  ${PANOLIGHT_DATA_DIR}/brick_room/scene.toml
-  ${PANOLIGHT_DATA_DIR}/brick_room/room_cyl.jpg
-  ${PANOLIGHT_DATA_DIR}/brick_room/room_equirect.jpg
-  CACHE INTERNAL "")
+# What tests/deploy checks after `cmake --install` (this build's prefix) and in the .deb (/usr).
+function(pl_expected_files prefix var)
+  panolight_system_dirs("${prefix}")
+  set(${var}
+    ${pl_bin_dir}/panolight
+    ${pl_config_dir}/panolight.toml
+    ${pl_unit_dir}/panolight.service
+    ${pl_udev_dir}/60-panolight.rules
+    ${pl_sysusers_dir}/panolight.conf
+    ${pl_data_dir}/shaders/view.frag.glsl
+    ${pl_data_dir}/brick_room/scene.toml
+    ${pl_data_dir}/brick_room/room_cyl.jpg
+    ${pl_data_dir}/brick_room/room_equirect.jpg
+    ${pl_doc_dir}/kiosk.md
+    PARENT_SCOPE)
+endfunction()
+pl_expected_files("${CMAKE_INSTALL_PREFIX}" pl_files)
+set(PANOLIGHT_INSTALLED_FILES ${pl_files} CACHE INTERNAL "")
+pl_expected_files(/usr pl_files)
+set(PANOLIGHT_DEB_FILES ${pl_files} CACHE INTERNAL "")
+panolight_system_dirs("${CMAKE_INSTALL_PREFIX}")
 set(PANOLIGHT_INSTALLED_UNIT_DIR ${pl_unit_dir} CACHE INTERNAL "")
+set(PANOLIGHT_INSTALLED_BIN ${pl_bin_dir}/panolight CACHE INTERNAL "")
+set(PANOLIGHT_INSTALLED_CONFIG ${pl_config_dir}/panolight.toml CACHE INTERNAL "")
+# The unit as this build's prefix would install it, for `systemd-analyze verify` (tests/deploy).
+set(PANOLIGHT_BIN_DIR ${pl_bin_dir})
+set(PANOLIGHT_CONFIG_DIR ${pl_config_dir})
+set(PANOLIGHT_DOC_DIR ${pl_doc_dir})
+configure_file(panolight.service.in ${CMAKE_CURRENT_BINARY_DIR}/panolight.service @ONLY)
 set(PANOLIGHT_UNIT_FILE ${CMAKE_CURRENT_BINARY_DIR}/panolight.service CACHE INTERNAL "")
 
 # --- the .deb ---------------------------------------------------------------------------------
@@ -75,7 +61,7 @@ foreach(script postinst prerm postrm)
        FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endforeach()
 # dpkg keeps the booth's edits to the config across upgrades only for files listed here.
-file(WRITE ${pl_debian}/conffiles "${PANOLIGHT_CONFIG_DIR}/panolight.toml\n")
+file(WRITE ${pl_debian}/conffiles "/etc/panolight/panolight.toml\n")
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME panolight)
@@ -88,9 +74,11 @@ draws where sunlight through the room's windows falls, driven by a rotary knob
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-# Absolute destinations (/etc, /lib/systemd, /lib/udev) go into the package tree, not the host.
+# Always /usr, whatever CMAKE_INSTALL_PREFIX the build used: CPack installs into its staging tree
+# through DESTDIR with the prefix /usr, so install_system.cmake takes the /usr paths (and /etc).
 set(CPACK_SET_DESTDIR ON)
-set(CPACK_PACKAGING_INSTALL_PREFIX ${CMAKE_INSTALL_PREFIX})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_INSTALL_PREFIX /usr)
 # Library dependencies from the binary itself (dpkg-shlibdeps: libegl1, libgbm1, libdrm2,
 # libopenimageio2.4, libgpiod2, libhidapi-hidraw0, libevdev2, libudev1, libsystemd0, ...), plus
 # what is loaded at run time and so invisible to it: Mesa's EGL and DRI drivers (vc4/v3d), and
