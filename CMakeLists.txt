@@ -11,7 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 
-option(PANOLIGHT_WERROR "Treat compiler warnings as errors" ON)
+# Warnings are errors in the developers' presets and in CI (CMakePresets.json), not in a user's or
+# a packager's plain `cmake -B build`: a newer compiler's new warning must not break their build.
+option(PANOLIGHT_WERROR "Treat compiler warnings as errors" OFF)
 option(PANOLIGHT_SANITIZE "Build with ASan and UBSan" OFF)
 option(PANOLIGHT_TSAN "Build with ThreadSanitizer (the tsan preset)" OFF)
 option(PANOLIGHT_FUZZ "Build libFuzzer targets (clang only)" OFF)
@@ -112,10 +114,8 @@ target_link_libraries(pl_log PRIVATE pl_warnings)
 # Libraries, in data-flow order. Each folder owns its CMakeLists.txt.
 foreach(dir firmware_app/geometry firmware_app/control platform/input platform/display
             firmware_app/render firmware_app/app firmware_app platform/deploy)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
-if(PANOLIGHT_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
+if(PANOLIGHT_TESTS)
   add_subdirectory(tests)
 endif()

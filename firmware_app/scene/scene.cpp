@@ -69,8 +69,12 @@ std::string fmt_num(double v) {
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }
+// One snprintf, not a chain of std::string operator+: GCC 12 at -O3 raises a false -Wrestrict
+// inside the inlined operator+ (GCC bug 105651), which -Werror would turn into an error.
 std::string fmt_vec(const glm::dvec3& v) {
-    return "(" + fmt_num(v.x) + ", " + fmt_num(v.y) + ", " + fmt_num(v.z) + ")";
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.x, v.y, v.z);
+    return buf;
 }
 
 // Rejects any key of `table` that is not in `allowed`.

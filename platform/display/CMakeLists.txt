@@ -1,13 +1,11 @@
 # platform/display: the display seam (display.h) and its backends. headless (EGL surfaceless or
-# EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM comes from kms.cmake
-# (written by the kiosk helper) when it exists.
+# EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM (kms.cmake, shared with
+# tests/kms) when libgbm and libdrm are found.
 add_library(pl_display STATIC display.cpp egl_context.cpp display_headless.cpp)
 target_link_libraries(pl_display PUBLIC PkgConfig::EGL PkgConfig::GLESV2 PRIVATE pl_warnings pl_log)
 target_include_directories(pl_display PUBLIC ${CMAKE_SOURCE_DIR}/platform)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/kms.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/kms.cmake)
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/kms.cmake)
 
 if(X11_FOUND)
   target_sources(pl_display PRIVATE display_x11.cpp)

@@ -20,7 +20,7 @@ if(NOT TARGET pl_kms_logic)
   endif()
 endif()
 
-if(PANOLIGHT_HAVE_KMS AND TARGET pl_display AND EXISTS ${CMAKE_CURRENT_LIST_DIR}/display_kms.cpp)
+if(PANOLIGHT_HAVE_KMS AND TARGET pl_display)
   target_sources(pl_display PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/display_kms.cpp
     ${CMAKE_CURRENT_LIST_DIR}/kms_device_drm.cpp

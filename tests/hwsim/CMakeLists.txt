@@ -107,7 +107,9 @@ set(PANOLIGHT_HWSIM_GPIOD2_PREFIX "" CACHE PATH
     "libgpiod 2.x prefix (scripts/hwsim/setup-gpiod2.sh --print-prefix): adds the hwsim.v2.* tests")
 if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 2 AND
    TARGET hwsim_input_events)
-  set(v2_build ${CMAKE_CURRENT_BINARY_DIR}/gpiod2-build)
+  # Beside this build, at the same depth below the source tree: ccache (CCACHE_BASEDIR) then sees
+  # the same relative paths and compiler lines, and only what includes gpiod.h is compiled again.
+  set(v2_build ${CMAKE_BINARY_DIR}-gpiod2)
   add_test(NAME hwsim.v2.build
            COMMAND ${CMAKE_SOURCE_DIR}/scripts/hwsim/build-gpiod2.sh ${PANOLIGHT_HWSIM_GPIOD2_PREFIX}
                    ${CMAKE_SOURCE_DIR} ${v2_build} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER})
