@@ -33,14 +33,12 @@ endif()
 # libgpiod v1's 16-event kernel queue to overflow while the loop is busy.
 set(hwsim_pano ${CMAKE_CURRENT_BINARY_DIR}/hwsim_room_cyl_256.png)
 set(hwsim_pano_src ${CMAKE_SOURCE_DIR}/content/brick_room/room_cyl.jpg)
-find_program(HWSIM_OIIOTOOL oiiotool)
-if(EXISTS ${hwsim_pano_src} AND HWSIM_OIIOTOOL)
-  add_custom_command(OUTPUT ${hwsim_pano}
-    COMMAND ${HWSIM_OIIOTOOL} ${hwsim_pano_src} --resize 256x0 -o ${hwsim_pano}
-    DEPENDS ${hwsim_pano_src}
-    COMMENT "hwsim: small panorama for the guest's player")
-  add_custom_target(hwsim_data ALL DEPENDS ${hwsim_pano})
-endif()
+find_program(HWSIM_OIIOTOOL oiiotool REQUIRED) # openimageio-tools (scripts/setup.sh)
+add_custom_command(OUTPUT ${hwsim_pano}
+  COMMAND ${HWSIM_OIIOTOOL} ${hwsim_pano_src} --resize 256x0 -o ${hwsim_pano}
+  DEPENDS ${hwsim_pano_src}
+  COMMENT "hwsim: small panorama for the guest's player")
+add_custom_target(hwsim_data ALL DEPENDS ${hwsim_pano})
 
 set(hwsim_run_guest ${CMAKE_SOURCE_DIR}/scripts/hwsim/run-guest.sh)
 set(hwsim_env
@@ -93,10 +91,8 @@ if(TARGET hwsim_input_events)
 endif()
 
 # The app: `panolight run` against the simulated encoder and knob.
-if(TARGET panolight AND EXISTS ${CMAKE_SOURCE_DIR}/firmware_app/app/cmd_run.cpp)
-  hwsim_add_test(run_gpio run_gpio.sh)
-  hwsim_add_test(run_hid run_hid.sh)
-endif()
+hwsim_add_test(run_gpio run_gpio.sh)
+hwsim_add_test(run_hid run_hid.sh)
 
 # libgpiod v2 for real: a second build of panolight against libgpiod 2.x built from Debian 13's
 # own source package (scripts/hwsim/setup-gpiod2.sh; Debian 12 has only 1.6), and the GPIO tests
@@ -135,7 +131,5 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
   hwsim_add_v2_test(button_bounce button_bounce.sh)
-  if(TARGET panolight AND EXISTS ${CMAKE_SOURCE_DIR}/firmware_app/app/cmd_run.cpp)
-    hwsim_add_v2_test(run_gpio run_gpio.sh)
-  endif()
+  hwsim_add_v2_test(run_gpio run_gpio.sh)
 endif()
