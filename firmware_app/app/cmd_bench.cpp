@@ -125,7 +125,10 @@ int run_bench(const BenchArgs& a) {
     std::printf("bench render: %s, %s; panorama %s; median of %d frames, glFinish each\n",
                 renderer.caps().version.c_str(), renderer.caps().renderer.c_str(), source.c_str(), a.frames);
     std::printf("%-10s %12s %12s %8s\n", "size", "view ms", "blit ms", "ratio");
-    for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+    for (const std::pair<int, int>& size : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+        // Plain ints, not structured bindings: the lambdas below capture them, which clang
+        // before 16 (Debian 12 has 14) rejects for bindings.
+        const int w = size.first, h = size.second;
         const Target target = make_target(w, h);
         const GLuint src = make_blit_source(w, h);
         std::string draw_error;
