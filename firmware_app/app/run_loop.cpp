@@ -281,6 +281,15 @@ int run_player(const RunOptions& o) {
     int64_t rss_kb = 0, gl_probe = 0;
     std::vector<InputHealth> health(inputs.backends.size());
     int exit_code = 0;
+    // A frame's trace line waits until the frame is on screen, for its present_t: on KMS the
+    // page-flip event, one loop turn after present() queued the flip; headless at once.
+    TraceRecord held;
+    bool holding = false;
+    auto write_held = [&](int64_t shown_ns) {
+        held.present_t = shown_ns > 0 ? static_cast<double>(shown_ns - clock_origin_ns) / 1e9 : -1.0;
+        trace_write(&trace, held);
+        holding = false;
+    };
 
     while (!stop) {
         // 1. Wait: until the next frame is due (real clock and a ready display), or an fd fires.
@@ -392,6 +401,7 @@ int run_player(const RunOptions& o) {
             }
         }
         display->dispatch();
+        if (holding && display->ready_for_frame()) write_held(display->last_present_ns());
         if (display->close_requested()) break;
 
         // 2. Input: every backend's pending events, in time order.
@@ -443,6 +453,7 @@ int run_player(const RunOptions& o) {
                 PL_ERROR("frame: %s", error.c_str());
         }
         // 6. Present. The watchdog is fed only after a frame was actually presented.
+        const int64_t shown_before = display->last_present_ns();
         if (!display->present(&error)) {
             PL_ERROR("present: %s", error.c_str());
             exit_code = 1;
@@ -495,7 +506,12 @@ int run_player(const RunOptions& o) {
         }
         rec.rss_kb = rss_kb;
         rec.gl_live_objects = gl_probe;
-        trace_write(&trace, rec);
+        // The fixed clock does not wait for ready_for_frame(): present() waited for the held
+        // frame's flip itself.
+        if (holding) write_held(display->last_present_ns() != shown_before ? display->last_present_ns() : 0);
+        held = rec;
+        holding = true;
+        if (display->ready_for_frame()) write_held(display->last_present_ns());
 
         ++frame;
         // Exact multiples of 1/HZ (no drift): frame 30 at 30 Hz is exactly 1 s.
@@ -509,6 +525,13 @@ int run_player(const RunOptions& o) {
             if (run_now() - script_done_at >= 1000000000LL) break;
         }
     }
+    // The last frame's flip: its event comes within a refresh or two.
+    for (int i = 0; holding && !display->ready_for_frame() && display->fd() >= 0 && i < 20; ++i) {
+        pollfd p{display->fd(), POLLIN, 0};
+        poll(&p, 1, 10);
+        display->dispatch();
+    }
+    if (holding) write_held(display->ready_for_frame() ? display->last_present_ns() : 0);
     notify("STOPPING=1");
     for (const auto& b : inputs.backends) log_health(b->name(), b->health());
     PL_INFO("ran %lld frames", static_cast<long long>(frame));

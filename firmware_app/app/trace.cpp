@@ -44,9 +44,16 @@ std::string trace_line(const TraceRecord& r) {
     s += ",";
     put_number(&s, "view_yaw_deg", r.view_yaw_deg, 3);
     s += r.input_connected ? ",\"input_connected\":true" : ",\"input_connected\":false";
-    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld}", static_cast<long long>(r.rss_kb),
+    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld", static_cast<long long>(r.rss_kb),
              static_cast<long long>(r.gl_live_objects));
     s += buf;
+    if (r.present_t < 0) {
+        s += ",\"present_t\":null";
+    } else {
+        s += ",";
+        put_number(&s, "present_t", r.present_t, 6);
+    }
+    s += "}";
     return s;
 }
 

@@ -24,6 +24,8 @@ struct TraceRecord {
     bool input_connected = true;
     int64_t rss_kb = 0;             // resident memory (sampled every 30 frames)
     int64_t gl_live_objects = 0;    // live GL objects (sampled every 30 frames): flat unless they leak
+    double present_t = -1.0;        // when the frame reached the screen (the page-flip event's
+                                    // time on KMS), s since the run's start; < 0: null
 };
 
 struct TraceWriter {

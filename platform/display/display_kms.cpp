@@ -83,6 +83,8 @@ private:
     bool lost_ = false;            // the monitor is gone: failed flips only drop frames
     bool waiting_for_tick_ = false; // throttle while lost: no vblank paces us
     int ticks_ = 0;
+    int presents_ = 0;
+    int fail_after_ = -1; // PANOLIGHT_KMS_FAIL_AFTER
     std::string hotplug_error_;
 };
 
@@ -122,7 +124,10 @@ bool KmsDisplay::open(const DisplayOptions& options, std::string* error) {
     // The first opener of an idle device is master already; drmSetMaster covers the rest
     // (root, or a device handed over by logind/seatd).
     if (drmSetMaster(fd_) != 0 && !drmIsMaster(fd_)) {
-        *error = "kms: cannot become DRM master on " + node_ + ": is another compositor running? (X, Wayland, another panolight)";
+        const int err = errno;
+        *error = "kms: cannot become DRM master on " + node_ + " (" + std::strerror(err) + "): " +
+                 (err == EBUSY ? "the DRM master is held by another program (X, Wayland, another panolight?)"
+                               : "not allowed (run as root, or through logind/seatd)");
         return false;
     }
     uint64_t cap = 0;
@@ -143,6 +148,12 @@ bool KmsDisplay::open(const DisplayOptions& options, std::string* error) {
     if (!options.vsync) PL_INFO("kms: vsync cannot be turned off; page flips always wait for vblank");
     PL_INFO("kms: %s (%s) %dx%d, hotplug by %s", node_.c_str(), chosen.bus_path.c_str(), gbm_.width, gbm_.height,
             watch_.have_udev() ? "udev" : "re-probing");
+    // A test hook (the hwsim lane): present() fails after this many frames, as a driver fault
+    // would, so that the console's restore on the error path is tested against a real kernel.
+    if (const char* fail = std::getenv("PANOLIGHT_KMS_FAIL_AFTER"); fail && *fail) {
+        fail_after_ = std::atoi(fail);
+        PL_WARN("kms: PANOLIGHT_KMS_FAIL_AFTER=%d: presenting fails after %d frames", fail_after_, fail_after_);
+    }
     return true;
 }
 
@@ -151,6 +162,11 @@ bool KmsDisplay::present(std::string* error) {
         *error = "kms: " + hotplug_error_;
         return false;
     }
+    if (fail_after_ >= 0 && presents_ >= fail_after_) {
+        *error = "kms: present failed on purpose after " + std::to_string(presents_) + " frames (PANOLIGHT_KMS_FAIL_AFTER)";
+        return false;
+    }
+    ++presents_;
     if (std::string sick = flip_health(flip_); !sick.empty()) {
         *error = "kms: " + out_.connector_name + ": " + sick; // exit; systemd restarts us
         return false;
@@ -278,6 +294,11 @@ void KmsDisplay::dispatch() {
 
 void KmsDisplay::shut_down() {
     if (fd_ >= 0 && gbm_.surface) wait_for_pending_flip(100);
+    if (fd_ >= 0 && presents_ > 0)
+        PL_INFO("kms: %llu flips, %llu frames dropped (%llu EBUSY), %llu flip events late, %llu stray",
+                static_cast<unsigned long long>(flip_.flips), static_cast<unsigned long long>(flip_.dropped),
+                static_cast<unsigned long long>(flip_.busy), static_cast<unsigned long long>(flip_.timeouts),
+                static_cast<unsigned long long>(flip_.stray_events));
     kms_output_close(&out_); // the console's framebuffer back on the CRTC
     if (flip_.shown) gbm_egl_release(&gbm_, bo_of(flip_.shown));
     flip_ = {};

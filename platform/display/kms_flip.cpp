@@ -28,6 +28,7 @@ FlipOutcome flip_queued(FlipMachine& m, FlipBuffer buffer, int err, int64_t now_
     out.release = buffer;
     ++m.dropped;
     if (err == EBUSY) {
+        ++m.busy;
         // The kernel still has a flip of ours in flight (e.g. right after a modeset): drop
         // this frame and try again with the next one.
         if (++m.consecutive_busy >= kFlipMaxConsecutiveBusy)

@@ -25,6 +25,7 @@ struct FlipMachine {
     int consecutive_busy = 0;
     int consecutive_timeouts = 0;
     uint64_t flips = 0, dropped = 0, stray_events = 0, timeouts = 0;
+    uint64_t busy = 0; // flips the kernel refused with EBUSY (a flip of ours was still in flight)
 };
 
 inline constexpr int kFlipMaxConsecutiveBusy = 120;   // about 2 s of frames at 60 Hz

@@ -21,6 +21,9 @@ namespace pl {
 
 namespace {
 enum : uint64_t { kTagDrm = 1, kTagUdev = 2, kTagTimer = 3 };
+#if PANOLIGHT_HAVE_UDEV
+constexpr const char* kUdevControl = "/run/udev/control"; // systemd-udevd's control socket
+#endif
 
 bool add_fd(int epoll_fd, int fd, uint64_t tag, std::string* error) {
     epoll_event ev{};
@@ -58,6 +61,13 @@ bool hotplug_watch_open(int drm_fd, HotplugWatch* w, std::string* error) {
 
 #if PANOLIGHT_HAVE_UDEV
     // A missing udev (a container, an initramfs) is not fatal: the timer re-probes instead.
+    // Without udevd the netlink monitor opens fine but never hears anything (udevd is what
+    // re-sends the kernel's uevents to it), so ask whether udevd runs: its control socket.
+    if (access(kUdevControl, F_OK) != 0) {
+        PL_WARN("kms: no udev monitor (udevd is not running: no %s), re-probing connectors every %d ms instead",
+                kUdevControl, static_cast<int>(kHotplugTickNs * kHotplugReprobeTicks / 1'000'000));
+        return true;
+    }
     udev* u = udev_new();
     udev_monitor* mon = u ? udev_monitor_new_from_netlink(u, "udev") : nullptr;
     if (mon && udev_monitor_filter_add_match_subsystem_devtype(mon, "drm", nullptr) == 0 &&
@@ -80,6 +90,9 @@ bool hotplug_watch_open(int drm_fd, HotplugWatch* w, std::string* error) {
         if (mon) udev_monitor_unref(mon);
         if (u) udev_unref(u);
     }
+#else
+    PL_WARN("kms: no udev monitor (built without libudev), re-probing connectors every %d ms instead",
+            static_cast<int>(kHotplugTickNs * kHotplugReprobeTicks / 1'000'000));
 #endif
     return true;
 }

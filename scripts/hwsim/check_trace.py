@@ -2,9 +2,9 @@
 """check_trace.py: asserts on a `panolight run --trace` file (JSON lines, docs/trace.md) for the
 hwsim lane (docs/hwsim.md). Prints one line per finding; exits 1 on the first failed check.
 
-  check_trace.py TRACE --plateaus 0,10:az,3:az,27:az,-3:az,2:el [--min-plateau-s 0.3]
+  check_trace.py TRACE [--plateaus 0,10:az,3:az,27:az,-3:az,2:el] [--min-plateau-s 0.3]
                  [--deg-per-detent 2] [--el-limits -5,85] [--disconnects N]
-                 [--max-disconnect-s S]
+                 [--max-disconnect-s S] [--present] [--refresh-hz HZ] [--min-frames N]
 
 Checks:
 - every line is JSON with the contract keys; frames count up by one; t never goes back;
@@ -15,7 +15,12 @@ Checks:
   times --deg-per-detent (elevation clamped to --el-limits) and the other axis did not move:
   a press that switches the axis shows here;
 - hot-plug: the number of stretches with input_connected false equals --disconnects, and none
-  lasts longer than --max-disconnect-s.
+  lasts longer than --max-disconnect-s;
+- --present (a real-clock run): every frame has a present_t (the last may be null), they rise
+  strictly (each frame its own flip), and at most one flip is ever in flight: frame N began
+  (its `t`) only after frame N-1 was on screen, and reached the screen after it began;
+- --refresh-hz HZ: over the frames whose render_ms is under 80% of the refresh period, the median
+  present interval is within 15% of 1/HZ and none is shorter than half of it.
 """
 import argparse
 import json
@@ -67,6 +72,40 @@ def plateaus(records, min_s):
     return [r for r in runs if records[r[2]]["t"] - records[r[1]]["t"] >= min_s]
 
 
+def check_present(records, refresh_hz):
+    shown = [r.get("present_t") for r in records]
+    if any(p is None for p in shown[:-1]):
+        fail(f"present_t null on frame {shown.index(None)} of {len(shown)} (only the last may be)")
+    if shown[-1] is None:
+        records, shown = records[:-1], shown[:-1]
+    for i in range(1, len(records)):
+        if shown[i] <= shown[i - 1]:
+            fail(f"frame {records[i]['frame']}: present_t {shown[i]:.6f} not after {shown[i - 1]:.6f}")
+        if records[i]["t"] < shown[i - 1]:
+            fail(f"frame {records[i]['frame']} began at t={records[i]['t']:.6f}, before frame "
+                 f"{records[i - 1]['frame']} was on screen ({shown[i - 1]:.6f}): two flips in flight")
+        if shown[i] < records[i]["t"]:
+            fail(f"frame {records[i]['frame']}: present_t {shown[i]:.6f} before it began ({records[i]['t']:.6f})")
+    print(f"check_trace: ok: present_t on {len(shown)} frames, rising, one flip in flight at most")
+    if not refresh_hz:
+        return
+    period = 1.0 / refresh_hz
+    fast = [shown[i] - shown[i - 1] for i in range(2, len(records))
+            if records[i]["render_ms"] < 800 * period and records[i - 1]["render_ms"] < 800 * period]
+    if len(fast) < 10:
+        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 10)")
+    fast.sort()
+    median = fast[len(fast) // 2]
+    print(f"check_trace: present interval over {len(fast)} fast frames: median {median * 1e3:.2f} ms, "
+          f"p10 {fast[len(fast) // 10] * 1e3:.2f}, p90 {fast[len(fast) * 9 // 10] * 1e3:.2f}, "
+          f"min {fast[0] * 1e3:.2f} ms (refresh {refresh_hz:.2f} Hz: {period * 1e3:.2f} ms)")
+    if abs(median - period) > 0.15 * period:
+        fail(f"median present interval {median * 1e3:.2f} ms, the mode's refresh is {period * 1e3:.2f} ms")
+    if fast[0] < 0.5 * period:
+        fail(f"a present interval of {fast[0] * 1e3:.2f} ms, under half the refresh period")
+    print("check_trace: ok: the present interval follows the refresh")
+
+
 def angle_diff(a, b):
     return (a - b + 180.0) % 360.0 - 180.0
 
@@ -74,30 +113,38 @@ def angle_diff(a, b):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("trace")
-    ap.add_argument("--plateaus", required=True)
+    ap.add_argument("--plateaus")
     ap.add_argument("--min-plateau-s", type=float, default=0.3)
     ap.add_argument("--deg-per-detent", type=float, default=2.0)
     ap.add_argument("--el-limits", default="-5,85")
     ap.add_argument("--disconnects", type=int, default=0)
     ap.add_argument("--max-disconnect-s", type=float, default=1.0)
     ap.add_argument("--tolerance-deg", type=float, default=0.1)
+    ap.add_argument("--present", action="store_true")
+    ap.add_argument("--refresh-hz", type=float)
+    ap.add_argument("--min-frames", type=int, default=1)
     args = ap.parse_args()
 
     records = load(args.trace)
+    if len(records) < args.min_frames:
+        fail(f"{len(records)} frames, expected at least {args.min_frames}")
+    if args.present or args.refresh_hz:
+        check_present(records, args.refresh_hz)
     want = []
-    for i, item in enumerate(args.plateaus.split(",")):
+    for i, item in enumerate((args.plateaus or "").split(",") if args.plateaus else []):
         value, _, axis = item.partition(":")
         if i > 0 and axis not in ("az", "el"):
             fail(f"--plateaus item '{item}': needs :az or :el")
         want.append((int(value), axis))
     el_min, el_max = (float(x) for x in args.el_limits.split(","))
 
-    got = plateaus(records, args.min_plateau_s)
+    got = plateaus(records, args.min_plateau_s) if want else []
     got_values = [p[0] for p in got]
-    if got_values != [w[0] for w in want]:
+    if want and got_values != [w[0] for w in want]:
         fail(f"detents plateaus {got_values}, expected {[w[0] for w in want]}")
-    print(f"check_trace: ok: detents plateaus {got_values} over {len(records)} frames "
-          f"({records[-1]['t'] - records[0]['t']:.1f} s)")
+    if want:
+        print(f"check_trace: ok: detents plateaus {got_values} over {len(records)} frames "
+              f"({records[-1]['t'] - records[0]['t']:.1f} s)")
 
     for (v0, _, end0), (v1, start1, end1), (_, axis) in zip(got, got[1:], want[1:]):
         path = [r["detents"] for r in records[end0:start1 + 1]]

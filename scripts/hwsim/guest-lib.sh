@@ -124,3 +124,70 @@ hwsim_expect_gpiod_api() { # LOG: with HWSIM_GPIOD_API=N set (the v2 tests), the
     hwsim_fail "the gpio backend did not run libgpiod v$HWSIM_GPIOD_API ($(grep -o 'libgpiod v[0-9]' "$1" | head -n 1))"
   hwsim_note "ok: the gpio backend ran libgpiod v$HWSIM_GPIOD_API"
 }
+
+# --- Display devices (run-guest.sh --qemu-arg -device --qemu-arg bochs-display, --qmp) -------
+
+# hwsim_modprobe MODULE...: loads modules (with their dependencies) from the guest image's own
+# module tree (HWSIM_KMOD_ROOT, set by run-guest.sh): the boot loads only what every test needs.
+hwsim_modprobe() {
+  [ -d "${HWSIM_KMOD_ROOT:-}/lib/modules/$(uname -r)" ] ||
+    hwsim_fail "no module tree for $(uname -r) under HWSIM_KMOD_ROOT='${HWSIM_KMOD_ROOT:-}'"
+  local m
+  for m in "$@"; do
+    modprobe -d "$HWSIM_KMOD_ROOT" "$m" || hwsim_fail "modprobe $m failed"
+  done
+}
+
+# hwsim_drm_load bochs|virtio-gpu: the DRM driver, then waits for /dev/dri/card0 and fbcon on it
+hwsim_drm_load() {
+  case "$1" in
+    bochs) hwsim_modprobe drm drm_kms_helper ttm drm_ttm_helper drm_vram_helper bochs ;;
+    virtio-gpu) hwsim_modprobe drm drm_kms_helper drm_shmem_helper virtio_dma_buf virtio-gpu ;;
+    *) hwsim_fail "hwsim_drm_load: unknown driver '$1'" ;;
+  esac
+  local i
+  for i in $(seq 1 100); do [ -e /dev/dri/card0 ] && [ -e /dev/fb0 ] && return 0; sleep 0.05; done
+  hwsim_fail "$1 loaded but no /dev/dri/card0 and /dev/fb0 within 5 s"
+}
+
+# hwsim_qmp JSON: one QMP command through the host (run-guest.sh --qmp); prints QEMU's answer
+hwsim_qmp() {
+  local work=${HWSIM_WORK:?} id req rep i
+  id=$(date +%s%N)
+  req="$work/hwsim-host-req.$id"
+  rep="$work/hwsim-host-rep.$id"
+  printf '%s\n' "$1" > "$req.tmp" && mv "$req.tmp" "$req"
+  for i in $(seq 1 600); do
+    if [ -s "$rep" ]; then
+      cat "$rep"
+      grep -q '"error"' "$rep" && return 1
+      return 0
+    fi
+    sleep 0.05
+  done
+  hwsim_fail "no answer from the host to QMP $1 within 30 s (run-guest.sh --qmp?)"
+}
+
+# hwsim_screendump FILE.png: what QEMU's display shows now (QMP screendump)
+hwsim_screendump() {
+  hwsim_qmp "{\"execute\":\"screendump\",\"arguments\":{\"filename\":\"$1\",\"format\":\"png\"}}" > /dev/null ||
+    hwsim_fail "QMP screendump to $1 failed"
+  [ -s "$1" ] || hwsim_fail "QMP screendump wrote no $1"
+}
+
+# hwsim_trace_frames TRACE: the number of complete lines in TRACE
+hwsim_trace_frames() {
+  [ -s "$1" ] || { echo 0; return 0; }
+  grep -c '}$' "$1"
+}
+
+# hwsim_wait_trace_count TRACE N SECONDS: until TRACE has N frames
+hwsim_wait_trace_count() {
+  local deadline=$(( $(date +%s) + $3 ))
+  while [ "$(date +%s)" -le "$deadline" ]; do
+    hwsim_app_alive
+    [ "$(hwsim_trace_frames "$1")" -ge "$2" ] && return 0
+    sleep 0.1
+  done
+  hwsim_fail "trace $1: $(hwsim_trace_frames "$1") frames after $3 s, expected $2"
+}

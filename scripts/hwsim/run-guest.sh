@@ -3,13 +3,18 @@
 # runs one command inside it, chrooted into this machine's root filesystem, so the guest runs
 # the freshly built binaries with the host's libraries. Exits with the command's exit status.
 #
-# Usage: scripts/hwsim/run-guest.sh [--timeout SEC] [--work DIR] [--verbose] COMMAND [ARGS...]
+# Usage: scripts/hwsim/run-guest.sh [--timeout SEC] [--work DIR] [--verbose] [--share DIR]...
+#                                    [--qemu-arg ARG]... [--qmp] COMMAND [ARGS...]
 #   COMMAND runs in the current directory with the current PATH. Environment variables named
 #   HWSIM_* and PANOLIGHT_* are passed through; HWSIM_WORK names the work folder, the only
 #   writable host folder inside the guest (default: a fresh temporary folder, kept on failure).
 #   The guest's console goes to $HWSIM_WORK/console.log and, with --verbose or on failure, to
 #   stderr. Exit status 124: the guest did not finish within --timeout (default 120 s).
-#   PANOLIGHT_HWSIM_CPU overrides QEMU's -cpu model.
+#   --share DIR: DIR (a build folder outside the source tree, say) is visible read-only at its
+#   own path even under /tmp or /run, which the guest covers with tmpfs. --qemu-arg ARG: one more
+#   QEMU argument (a display device: --qemu-arg -device --qemu-arg bochs-display). --qmp: a QMP
+#   socket ($HWSIM_WORK/qmp.sock) and a host-side helper that takes screendumps the guest asks
+#   for (guest-lib.sh: hwsim_screendump). PANOLIGHT_HWSIM_CPU overrides QEMU's -cpu model.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,12 +22,19 @@ cache_root=${PANOLIGHT_HWSIM_CACHE:-${XDG_CACHE_HOME:-/var/cache}/panolight-hwsi
 timeout_s=120
 work=
 verbose=0
+shares=()
+extra_qemu=()
+qmp=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --timeout) timeout_s=$2; shift ;;
     --work) work=$2; shift ;;
     --verbose|-v) verbose=1 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --share) d=$(cd "$2" 2>/dev/null && pwd -P) || { echo "run-guest.sh: --share $2: no such folder" >&2; exit 2; }
+             shares+=("$d"); shift ;;
+    --qemu-arg) extra_qemu+=("$2"); shift ;;
+    --qmp) qmp=1 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; break ;;
     -*) echo "run-guest.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
     *) break ;;
@@ -46,10 +58,10 @@ if [ -z "$work" ]; then
 fi
 mkdir -p "$work"
 work=$(cd "$work" && pwd -P)
-case "$work$cache_root$(cd "$(dirname "$0")/../.." && pwd -P)" in *[[:space:]\'\"]*)
+case "$work$cache_root$(cd "$(dirname "$0")/../.." && pwd -P)${shares[*]:-}" in *[[:space:]\'\"]*)
   echo "run-guest.sh: error: '$work' and '$cache_root' must not contain spaces or quotes" >&2; exit 2 ;;
 esac
-rm -f "$work/exit-status" "$work/console.log"
+rm -f "$work/exit-status" "$work/console.log" "$work/qmp.sock" "$work"/hwsim-host-*
 # A writable folder that outlives the guest: Mesa's shader cache. llvmpipe compiling its shaders
 # under TCG takes ~15 s of the player's first frame; from the cache it is a fraction of that.
 persist="$cache_root/persist"
@@ -66,6 +78,27 @@ tree=$(cd "$(dirname "$0")/../.." && pwd -P)
   printf 'export PATH=%q\n' "$PATH"
   printf 'export HOME=/tmp TMPDIR=/tmp HWSIM_GUEST=1 HWSIM_WORK=%q\n' "$work"
   printf 'export MESA_SHADER_CACHE_DIR=%q\n' "$persist/mesa-shader-cache"
+  # The image's own module tree (all of Debian's modules, depmod'ed): tests that need a driver
+  # load it themselves (guest-lib.sh: hwsim_modprobe).
+  printf 'export HWSIM_KMOD_ROOT=%q\n' "$(readlink -f "$image")/root"
+  # --share: guest-init.sh mounted tmpfs over /tmp and /run; a shared folder there is mounted
+  # again on top (read-only), then the work folder and the cache if they lie inside it.
+  i=0
+  for dir in ${shares[@]+"${shares[@]}"}; do
+    case "$dir" in
+      /tmp|/tmp/*|/run|/run/*)
+        printf 'mkdir -p %q 2>/dev/null; mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,ro,cache=loose share%d %q || { echo "job.sh: cannot mount the shared folder %q" >&2; exit 125; }\n' \
+          "$dir" "$i" "$dir" "$dir"
+        for inner in "$work:work:mmap" "$persist:persist:mmap"; do
+          p=${inner%%:*}; rest=${inner#*:}
+          case "$p/" in "$dir"/*)
+            printf 'mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,cache=%s %s %q || exit 125\n' \
+              "${rest#*:}" "${rest%%:*}" "$p" ;;
+          esac
+        done ;;
+    esac
+    i=$((i + 1))
+  done
   while IFS='=' read -r name _; do
     case "$name" in HWSIM_WORK|HWSIM_GUEST) ;; HWSIM_*|PANOLIGHT_*) printf 'export %s=%q\n' "$name" "${!name}" ;; esac
   done < <(env)
@@ -89,8 +122,24 @@ qemu=(qemu-system-x86_64
   -device virtio-9p-pci,fsdev=work,mount_tag=work
   -fsdev local,id=persist,path="$persist",security_model=none,multidevs=remap
   -device virtio-9p-pci,fsdev=persist,mount_tag=persist)
+i=0
+for dir in ${shares[@]+"${shares[@]}"}; do
+  qemu+=(-fsdev "local,id=share$i,path=$dir,security_model=none,readonly=on,multidevs=remap"
+         -device "virtio-9p-pci,fsdev=share$i,mount_tag=share$i")
+  i=$((i + 1))
+done
+if [ "$qmp" = 1 ]; then
+  qemu+=(-qmp "unix:$work/qmp.sock,server=on,wait=off")
+fi
+qemu+=(${extra_qemu[@]+"${extra_qemu[@]}"})
 
 t0=$(date +%s.%N)
+helper_pid=
+if [ "$qmp" = 1 ]; then
+  # Serves the guest's requests ($work/hwsim-host-req.*) over QMP until QEMU is gone.
+  python3 "$here/qmp_helper.py" "$work" &
+  helper_pid=$!
+fi
 set +e
 if [ "$verbose" = 1 ]; then
   timeout -k 5 "$timeout_s" "${qemu[@]}" < /dev/null 2>&1 | tee "$work/console.log" >&2
@@ -100,6 +149,7 @@ else
   qemu_status=$?
 fi
 set -e
+if [ -n "$helper_pid" ]; then kill "$helper_pid" 2>/dev/null; wait "$helper_pid" 2>/dev/null; fi
 t1=$(date +%s.%N)
 wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
 

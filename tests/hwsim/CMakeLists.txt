@@ -21,6 +21,19 @@ if(HIDAPI_FOUND)
   target_link_libraries(hwsim_hid_probe PRIVATE pl_warnings PkgConfig::HIDAPI)
 endif()
 
+if(DRM_FOUND)
+  # The KMS tests' view of the device: CRTC framebuffer and mode (the console's), connectors.
+  add_executable(hwsim_kms_probe hwsim_kms_probe.cpp)
+  target_compile_features(hwsim_kms_probe PRIVATE cxx_std_20)
+  target_link_libraries(hwsim_kms_probe PRIVATE pl_warnings PkgConfig::DRM)
+endif()
+if(TARGET pl_render)
+  # Host side: a QMP screendump against the headless render of the same frame.
+  add_executable(hwsim_compare_screen hwsim_compare_screen.cpp)
+  target_compile_features(hwsim_compare_screen PRIVATE cxx_std_20)
+  target_link_libraries(hwsim_compare_screen PRIVATE pl_render pl_warnings)
+endif()
+
 if(TARGET pl_input)
   # The app's own backends (libgpiod, hidapi) against the guest's kernel, without the run loop.
   add_executable(hwsim_input_events hwsim_input_events.cpp)
@@ -59,13 +72,19 @@ endif()
 if(TARGET panolight)
   list(APPEND hwsim_env PANOLIGHT_BIN=$<TARGET_FILE:panolight>)
 endif()
+if(TARGET hwsim_kms_probe)
+  list(APPEND hwsim_env HWSIM_KMS_PROBE=$<TARGET_FILE:hwsim_kms_probe>)
+endif()
+if(TARGET hwsim_compare_screen)
+  list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
+endif()
 
 # hwsim_add_test(NAME SCRIPT): one guest boot running tests/hwsim/SCRIPT; its trace files and the
 # guest console stay in the build tree under hwsim-work/NAME.
 function(hwsim_add_test name script)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
   add_test(NAME hwsim.${name}
-           COMMAND ${hwsim_run_guest} --timeout 420 --work ${work}
+           COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
@@ -126,7 +145,7 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   function(hwsim_add_v2_test name script)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/v2.${name})
     add_test(NAME hwsim.v2.${name}
-             COMMAND ${hwsim_run_guest} --timeout 420 --work ${work}
+             COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                      ${CMAKE_CURRENT_SOURCE_DIR}/${script})
     set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
@@ -136,4 +155,45 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   if(TARGET panolight AND EXISTS ${CMAKE_SOURCE_DIR}/firmware_app/app/cmd_run.cpp)
     hwsim_add_v2_test(run_gpio run_gpio.sh)
   endif()
+endif()
+
+# The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
+# (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
+# Not RUN_SERIAL: no edge timing here, two of them may share the two cores.
+if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen AND PANOLIGHT_HAVE_KMS)
+  function(hwsim_add_kms_test name driver size scenario)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
+    add_test(NAME hwsim.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh ${work} ${driver} ${size} ${scenario})
+    set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 300
+                         ENVIRONMENT "${hwsim_env};HWSIM_RUN_GUEST_ARGS=--share ${CMAKE_BINARY_DIR};${ARGN}")
+  endfunction()
+  hwsim_add_kms_test(kms_bochs_atomic bochs 320x240 screen)
+  hwsim_add_kms_test(kms_bochs_legacy bochs 320x240 screen PANOLIGHT_KMS_LEGACY=1)
+  hwsim_add_kms_test(kms_virtio_atomic virtio-gpu 320x240 fail)
+  hwsim_add_kms_test(kms_pacing bochs 320x240 pacing HWSIM_KMS_MODE=160x120 HWSIM_KMS_FRAMES=60)
+  hwsim_add_kms_test(kms_badmode bochs 320x240 badmode)
+  hwsim_add_kms_test(kms_master bochs 320x240 master)
+endif()
+
+# An out-of-source build folder under /tmp (issue: it used to fail every test with exit 127).
+if(TARGET hwsim_kms_probe)
+  add_test(NAME hwsim.out_of_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree.sh)
+  set_tests_properties(hwsim.out_of_tree PROPERTIES LABELS hwsim TIMEOUT 180 ENVIRONMENT "${hwsim_env}")
+endif()
+
+# evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a
+# PowerMate, read by `panolight run --input evdev:name=...`.
+if(TARGET panolight AND EVDEV_FOUND)
+  add_executable(hwsim_uinput_knob hwsim_uinput_knob.cpp)
+  target_compile_features(hwsim_uinput_knob PRIVATE cxx_std_20)
+  target_link_libraries(hwsim_uinput_knob PRIVATE pl_warnings)
+  foreach(type rotary powermate)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/evdev_${type})
+    add_test(NAME hwsim.evdev_${type}
+             COMMAND ${hwsim_run_guest} --timeout 300 --work ${work} --share ${CMAKE_BINARY_DIR}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/evdev_run.sh ${type})
+    set_tests_properties(hwsim.evdev_${type} PROPERTIES LABELS hwsim TIMEOUT 330
+                         ENVIRONMENT "${hwsim_env};HWSIM_UINPUT_KNOB=$<TARGET_FILE:hwsim_uinput_knob>")
+  endforeach()
 endif()

@@ -70,6 +70,8 @@ TEST(KmsFlip, EbusyDropsTheFrameUntilItPersists) {
     out = pl::flip_queued(m, C, EBUSY, 1000);
     EXPECT_EQ(out.release, C);
     EXPECT_NE(out.error.find("EBUSY"), std::string::npos) << out.error;
+    // Every refusal is counted (the exit log's "EBUSY" figure), the success in between is not.
+    EXPECT_EQ(m.busy, 1u + static_cast<uint64_t>(pl::kFlipMaxConsecutiveBusy));
 }
 
 TEST(KmsFlip, OtherErrorsAreNamed) {
