@@ -270,8 +270,11 @@ int run_player(const RunOptions& o) {
     }
 
     const int sig_fd = open_signal_fd();
+    // The real clock draws at the mode's refresh where the display knows it (KMS: a 75 Hz mode
+    // gets 75 frames a second; drivers without a vblank interrupt complete flips at once).
+    const double display_hz = display->refresh_hz() > 0 ? display->refresh_hz() : 60.0;
     const int64_t frame_interval_ns = fixed_hz > 0 ? static_cast<int64_t>(1e9 / fixed_hz)
-                                                   : static_cast<int64_t>(1e9 / 60.0);
+                                                   : static_cast<int64_t>(1e9 / display_hz);
     const int64_t headless_every = std::max<int64_t>(1, fixed_hz > 0 ? std::llround(fixed_hz) : 60);
     std::vector<InputEvent> events, pending;
     int64_t frame = 0;

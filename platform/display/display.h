@@ -40,6 +40,8 @@ public:
     virtual bool present(std::string* error) = 0;
     virtual bool ready_for_frame() const { return true; }
     virtual int64_t last_present_ns() const = 0;   // CLOCK_MONOTONIC of the last completed present
+    // The refresh of the mode being driven (KMS), 0 when unknown: the run loop's frame clock.
+    virtual double refresh_hz() const { return 0.0; }
     virtual int fd() const { return -1; }          // poll for POLLIN, then call dispatch()
     virtual void dispatch() {}                     // page-flip, hotplug and window events
     virtual bool close_requested() const { return false; }

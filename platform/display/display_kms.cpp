@@ -51,6 +51,7 @@ public:
         return flip_ready(flip_) && !waiting_for_tick_;
     }
     int64_t last_present_ns() const override { return flip_.last_present_ns; }
+    double refresh_hz() const override { return mode_refresh_hz(mode_info_from_drm(out_.mode)); }
     int fd() const override { return watch_.epoll_fd; }
     void dispatch() override;
 

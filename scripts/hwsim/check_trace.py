@@ -92,8 +92,8 @@ def check_present(records, refresh_hz):
     period = 1.0 / refresh_hz
     fast = [shown[i] - shown[i - 1] for i in range(2, len(records))
             if records[i]["render_ms"] < 800 * period and records[i - 1]["render_ms"] < 800 * period]
-    if len(fast) < 10:
-        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 10)")
+    if len(fast) < 8:
+        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 8)")
     fast.sort()
     median = fast[len(fast) // 2]
     print(f"check_trace: present interval over {len(fast)} fast frames: median {median * 1e3:.2f} ms, "

@@ -156,7 +156,7 @@ hwsim_qmp() {
   id=$(date +%s%N)
   req="$work/hwsim-host-req.$id"
   rep="$work/hwsim-host-rep.$id"
-  printf '%s\n' "$1" > "$req.tmp" && mv "$req.tmp" "$req"
+  printf '%s\n' "$1" > "$work/.hwsim-req.$id" && mv "$work/.hwsim-req.$id" "$req" # complete when seen
   for i in $(seq 1 600); do
     if [ -s "$rep" ]; then
       cat "$rep"

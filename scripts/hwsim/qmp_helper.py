@@ -51,7 +51,8 @@ def main():
     if read_reply(f) is None:
         return 1
     while True:
-        names = sorted(n for n in os.listdir(work) if n.startswith("hwsim-host-req."))
+        names = sorted(n for n in os.listdir(work)
+                       if n.startswith("hwsim-host-req.") and not n.endswith(".tmp"))
         for name in names:
             path = os.path.join(work, name)
             with open(path, encoding="utf-8") as r:

@@ -82,19 +82,26 @@ tree=$(cd "$(dirname "$0")/../.." && pwd -P)
   # load it themselves (guest-lib.sh: hwsim_modprobe).
   printf 'export HWSIM_KMOD_ROOT=%q\n' "$(readlink -f "$image")/root"
   # --share: guest-init.sh mounted tmpfs over /tmp and /run; a shared folder there is mounted
-  # again on top (read-only), then the work folder and the cache if they lie inside it.
+  # again on top (read-only). The work folder (and the cache) if inside it are moved aside first
+  # and back on top after (mount(8) refuses to mount the same 9p tag twice on one path).
   i=0
   for dir in ${shares[@]+"${shares[@]}"}; do
     case "$dir" in
       /tmp|/tmp/*|/run|/run/*)
+        inner=()
+        for p in "$work" "$persist"; do case "$p/" in "$dir"/*) inner+=("$p") ;; esac; done
+        k=0
+        for p in ${inner[@]+"${inner[@]}"}; do
+          printf 'mkdir -p /run/hwsim-aside%d && mount --move %q /run/hwsim-aside%d || exit 125\n' "$k" "$p" "$k"
+          k=$((k + 1))
+        done
         printf 'mkdir -p %q 2>/dev/null; mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,ro,cache=loose share%d %q || { echo "job.sh: cannot mount the shared folder %q" >&2; exit 125; }\n' \
           "$dir" "$i" "$dir" "$dir"
-        for inner in "$work:work:mmap" "$persist:persist:mmap"; do
-          p=${inner%%:*}; rest=${inner#*:}
-          case "$p/" in "$dir"/*)
-            printf 'mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,cache=%s %s %q || exit 125\n' \
-              "${rest#*:}" "${rest%%:*}" "$p" ;;
-          esac
+        k=0
+        for p in ${inner[@]+"${inner[@]}"}; do
+          printf 'mount --move /run/hwsim-aside%d %q || { echo "job.sh: %q is not a folder in %q" >&2; exit 125; }\n' \
+            "$k" "$p" "$p" "$dir"
+          k=$((k + 1))
         done ;;
     esac
     i=$((i + 1))
