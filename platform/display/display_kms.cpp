@@ -124,8 +124,9 @@ bool KmsDisplay::open(const DisplayOptions& options, std::string* error) {
     }
     // The first opener of an idle device is master already; drmSetMaster covers the rest
     // (root, or a device handed over by logind/seatd).
-    if (drmSetMaster(fd_) != 0 && !drmIsMaster(fd_)) {
-        const int err = errno;
+    // errno first: drmIsMaster() asks the kernel too (drmAuthMagic) and overwrites it.
+    const int err = drmSetMaster(fd_) == 0 ? 0 : errno;
+    if (err != 0 && !drmIsMaster(fd_)) {
         *error = "kms: cannot become DRM master on " + node_ + " (" + std::strerror(err) + "): " +
                  (err == EBUSY ? "the DRM master is held by another program (X, Wayland, another panolight?)"
                                : "not allowed (run as root, or through logind/seatd)");

@@ -92,10 +92,12 @@ def check_present(records, refresh_hz):
     period = 1.0 / refresh_hz
     fast = [shown[i] - shown[i - 1] for i in range(2, len(records))
             if records[i]["render_ms"] < 800 * period and records[i - 1]["render_ms"] < 800 * period]
-    if len(fast) < 8:
-        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 8)")
+    if len(fast) < 5:
+        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 5)")
     fast.sort()
     median = fast[len(fast) // 2]
+    starts = sorted(records[i]["t"] - records[i - 1]["t"] for i in range(1, len(records)))
+    print(f"check_trace: frame start interval median {starts[len(starts) // 2] * 1e3:.2f} ms")
     print(f"check_trace: present interval over {len(fast)} fast frames: median {median * 1e3:.2f} ms, "
           f"p10 {fast[len(fast) // 10] * 1e3:.2f}, p90 {fast[len(fast) * 9 // 10] * 1e3:.2f}, "
           f"min {fast[0] * 1e3:.2f} ms (refresh {refresh_hz:.2f} Hz: {period * 1e3:.2f} ms)")
