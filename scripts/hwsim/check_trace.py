@@ -92,8 +92,9 @@ def check_present(records, refresh_hz):
     period = 1.0 / refresh_hz
     fast = [shown[i] - shown[i - 1] for i in range(2, len(records))
             if records[i]["render_ms"] < 800 * period and records[i - 1]["render_ms"] < 800 * period]
-    if len(fast) < 5:
-        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 5)")
+    if len(fast) < 4:
+        fail(f"only {len(fast)} present intervals with render_ms under {800 * period:.1f} ms (need 4): "
+             f"the render is slower than the refresh (a loaded host under TCG?), nothing to judge")
     fast.sort()
     median = fast[len(fast) // 2]
     starts = sorted(records[i]["t"] - records[i - 1]["t"] for i in range(1, len(records)))

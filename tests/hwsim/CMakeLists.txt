@@ -171,10 +171,10 @@ if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen A
   hwsim_add_kms_test(kms_bochs_atomic bochs 320x240 screen)
   hwsim_add_kms_test(kms_bochs_legacy bochs 320x240 screen PANOLIGHT_KMS_LEGACY=1)
   hwsim_add_kms_test(kms_virtio_atomic virtio-gpu 320x240 fail)
-  # A 1 Hz mode: under TCG a 320x240 frame takes 0.25-2.4 s on the loaded machine, and QEMU's
+  # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.25-2.5 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
   # refresh only this way.
-  hwsim_add_kms_test(kms_pacing bochs 320x240,refresh_rate=1000 pacing HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=16)
+  hwsim_add_kms_test(kms_pacing bochs 320x240,refresh_rate=500 pacing HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
   hwsim_add_kms_test(kms_badmode bochs 320x240 badmode)
   hwsim_add_kms_test(kms_master bochs 320x240 master)
 endif()
