@@ -19,8 +19,9 @@ Checks:
 - --present (a real-clock run): every frame has a present_t (the last may be null), they rise
   strictly (each frame its own flip), and at most one flip is ever in flight: frame N began
   (its `t`) only after frame N-1 was on screen, and reached the screen after it began;
-- --refresh-hz HZ: over the frames whose render_ms is under 80% of the refresh period, the median
-  present interval is within 15% of 1/HZ and none is shorter than half of it.
+- --refresh-hz HZ: frames begin 1/HZ apart (median within 5%), and over the frames whose
+  render_ms is under 80% of the refresh period the median present interval is within 15% of 1/HZ
+  (single intervals vary by the render time's jitter where the driver has no vblank interrupt).
 """
 import argparse
 import json
@@ -98,14 +99,15 @@ def check_present(records, refresh_hz):
     fast.sort()
     median = fast[len(fast) // 2]
     starts = sorted(records[i]["t"] - records[i - 1]["t"] for i in range(1, len(records)))
-    print(f"check_trace: frame start interval median {starts[len(starts) // 2] * 1e3:.2f} ms")
+    start_median = starts[len(starts) // 2]
+    print(f"check_trace: frame start interval median {start_median * 1e3:.2f} ms")
+    if abs(start_median - period) > 0.05 * period:
+        fail(f"frames begin {start_median * 1e3:.2f} ms apart (median), the mode's refresh is {period * 1e3:.2f} ms")
     print(f"check_trace: present interval over {len(fast)} fast frames: median {median * 1e3:.2f} ms, "
           f"p10 {fast[len(fast) // 10] * 1e3:.2f}, p90 {fast[len(fast) * 9 // 10] * 1e3:.2f}, "
           f"min {fast[0] * 1e3:.2f} ms (refresh {refresh_hz:.2f} Hz: {period * 1e3:.2f} ms)")
     if abs(median - period) > 0.15 * period:
         fail(f"median present interval {median * 1e3:.2f} ms, the mode's refresh is {period * 1e3:.2f} ms")
-    if fast[0] < 0.5 * period:
-        fail(f"a present interval of {fast[0] * 1e3:.2f} ms, under half the refresh period")
     print("check_trace: ok: the present interval follows the refresh")
 
 
