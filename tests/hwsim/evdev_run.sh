@@ -29,7 +29,8 @@ rm -f "$trace" "$work/go" "$work/go2" "$work/done"
   expect-grabbed wait 800 "${middle[@]}" unplug wait 500 type "$second" plug turn 2 wait-file "$work/done" \
   > "$work/knob.txt" 2>&1 &
 knob_pid=$!
-for i in $(seq 1 100); do grep -q "^plug: '" "$work/knob.txt" 2>/dev/null && break; sleep 0.05; done
+for i in $(seq 1 600); do grep -q "^plug: '" "$work/knob.txt" 2>/dev/null && break; sleep 0.05; done
+grep -q "^plug: '" "$work/knob.txt" || hwsim_fail "the uinput knob did not appear: $(tail -n 2 "$work/knob.txt")"
 "$app" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size 64x36 --clock real \
   --duration 240 --input "evdev:name=$name" --trace "$trace" > "$work/run.log" 2>&1 &
 pid=$!

@@ -27,7 +27,11 @@ rm -f "$work/go" "$work/go2" "$work/done"
   turn 4 wait 800 unplug wait "$unplugged_ms" plug turn 3 wait-file "$work/done" \
   > "$work/knob-run.txt" &
 knob_pid=$!
-for i in $(seq 1 100); do ls /sys/class/hidraw/ 2>/dev/null | grep -q hidraw && break; sleep 0.05; done
+# Up to 30 s: at load average 14 the device once took longer than the 5 s this used to wait, and
+# the player, started too early, found no knob.
+for i in $(seq 1 600); do ls /sys/class/hidraw/ 2>/dev/null | grep -q hidraw && break; sleep 0.05; done
+ls /sys/class/hidraw/ 2>/dev/null | grep -q hidraw ||
+  hwsim_fail "no hidraw node 30 s after the knob's plug: $(tail -n 2 "$work/knob-run.txt")"
 "$app" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size 64x36 --clock real --duration 240 \
   --input "hid:usage=radial" --trace "$trace" > "$work/run-hid.log" 2>&1 &
 pid=$!
