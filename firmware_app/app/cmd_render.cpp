@@ -2,7 +2,7 @@
 // patch) through the real GLES path, headless or in an X11 window, and writes it as a PNG.
 //   panolight render (--scene FILE | --image FILE --projection cylindrical|equirectangular
 //                     [--top T --bottom B]) --view YAW,PITCH,FOV --size WxH --out FILE.png
-//                    [--sun AZ,EL | --point X,Y,Z] [--method ...] [--display headless|x11]
+//                    [--sun AZ,EL | --point X,Y,Z] [--method ...] [--display headless|x11] [--overlay]
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -12,6 +12,7 @@
 #include "app/config.h" // error_at_key
 #include "app/log.h"
 #include "display/display.h"
+#include "geometry/overlay.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -25,6 +26,7 @@ struct RenderArgs {
     int max_texture_size = 0;
     long long max_pixels = 16384LL * 8192;
     bool no_light = false, sun_disc = false;
+    bool overlay = false; // --overlay: the model's lines over the view
     std::string lightmap_size;
 };
 
@@ -121,6 +123,11 @@ int run_render(const RenderArgs& a) {
     std::vector<unsigned char> rgba;
     if (ok) ok = read_framebuffer_rgba(*display, &rgba, &error);
     if (ok) ok = display->present(&error);
+    if (ok && a.overlay) {
+        const CameraRays rays = camera_rays(cam, double(w) / double(h));
+        draw_overlay(overlay_view_lines(scene, {rays.forward, rays.right, rays.up}, w, h, !a.scene.empty()), w, h, 1.5,
+                     &rgba);
+    }
     if (ok) ok = save_png(a.out, w, h, 4, rgba.data(), &error);
     if (!ok) {
         PL_ERROR("%s", error.c_str());
@@ -152,6 +159,7 @@ CommandRun setup_render(CLI::App& sub) {
     sub.add_flag("--sun-disc", a->sun_disc, "exact method: soften edges by the sun's 0.53 degree disc");
     sub.add_option("--lightmap-size", a->lightmap_size, "Light map WxH (default: panorama width up to 4096)");
     sub.add_option("--max-texture-size", a->max_texture_size, "Tile the panorama at this size (debug)");
+    sub.add_flag("--overlay", a->overlay, "Draw the room's edges, the windows' outlines and the horizon over the view");
     sub.add_option("--max-pixels", a->max_pixels, "Refuse images with more pixels (default 16384*8192)");
     return [a]() { return run_render(*a); };
 }

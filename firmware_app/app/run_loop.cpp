@@ -20,6 +20,7 @@
 #include "app/trace.h"
 #include "control/controller.h"
 #include "display/display.h"
+#include "input/device_list.h"
 #include "input/input.h"
 #include "scene/scene.h"
 #ifdef PANOLIGHT_HAVE_SYSTEMD
@@ -119,10 +120,16 @@ struct Inputs {
     }
 };
 
-// "auto": the keyboard when a window is there; otherwise no input (the demo runs by itself).
+// "auto": the one knob found (input/device_list.h; with several, the best, saying why); with none,
+// the keyboard when a window is there, otherwise no input (the demo runs by itself).
 bool open_inputs(const InputConfig& config, const Display& display, int64_t origin_ns, Inputs* out,
                  std::string* error) {
-    const std::string& spec = config.spec;
+    std::string spec = config.spec;
+    if (spec == "auto") {
+        const AutoChoice choice = choose_auto_input(list_input_devices("/", real_device_probe()));
+        PL_INFO("%s", choice.message.c_str());
+        if (!choice.spec.empty()) spec = choice.spec;
+    }
     if (spec == "none" || (spec == "auto" && std::string(display.name()) != "x11")) return true;
     InputOptions opts;
     opts.time_origin_ns = origin_ns;

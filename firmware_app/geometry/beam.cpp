@@ -92,8 +92,8 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
     // computed once (directions need not be unit for the box exit).
     const PanoramaFrame& frame = scene.panorama.frame;
     std::vector<double> col_s(static_cast<size_t>(width)), col_c(static_cast<size_t>(width));
-    for (int i = 0; i < width; ++i) {
-        const double phi = ((i + 0.5) / width - 0.5) * 2.0 * std::numbers::pi;
+    for (int i = 0; i < width; ++i) { // phi in the scene frame: image azimuth + yaw
+        const double phi = ((i + 0.5) / width - 0.5) * 2.0 * std::numbers::pi + frame.yaw_deg * std::numbers::pi / 180.0;
         col_s[static_cast<size_t>(i)] = std::sin(phi);
         col_c[static_cast<size_t>(i)] = std::cos(phi);
     }

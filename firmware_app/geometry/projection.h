@@ -6,6 +6,8 @@
 //   cylindrical: rows linear in t = y / sqrt(x^2 + z^2), t = top at v = 0, bottom at v = 1.
 //   equirectangular: rows linear in elevation, +90 deg at v = 0, -90 deg at v = 1.
 //   texel (i, j), row 0 at top, is sampled at its centre u = (i + 0.5) / W, v = (j + 0.5) / H.
+//   yaw_deg: the scene-frame azimuth of the image's centre column (scene key panorama.yaw_deg).
+//   Directions here are in the scene frame; the image azimuth is phi - yaw.
 #pragma once
 #include <glm/glm.hpp>
 
@@ -17,9 +19,14 @@ struct PanoramaFrame {
     Projection projection = Projection::cylindrical;
     double top = 1.5;     // cylindrical only: t at the image's top edge
     double bottom = -1.5; // cylindrical only: t at the image's bottom edge
+    double yaw_deg = 0.0; // scene-frame azimuth of the image's centre column
+    bool operator==(const PanoramaFrame&) const = default;
 };
 
-// Azimuth phi = atan2(x, -z) in radians, in [-pi, pi].
+// Turns a direction about +y so that its azimuth grows by `deg` (exactly the identity at 0).
+glm::dvec3 rotate_azimuth(const glm::dvec3& dir, double deg);
+
+// Azimuth phi = atan2(x, -z) in radians, in [-pi, pi] (of the direction as given: no yaw).
 double azimuth_of(const glm::dvec3& dir);
 
 // Direction (need not be unit) to texture coordinate. u in [0, 1); v may leave [0, 1]

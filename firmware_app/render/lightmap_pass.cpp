@@ -17,9 +17,7 @@ bool same_light(const Light& a, const Light& b) {
 }
 bool same_geometry(const Scene& a, const Scene& b) {
     if (a.room.min != b.room.min || a.room.max != b.room.max || a.windows.size() != b.windows.size()) return false;
-    if (a.panorama.frame.projection != b.panorama.frame.projection || a.panorama.frame.top != b.panorama.frame.top ||
-        a.panorama.frame.bottom != b.panorama.frame.bottom)
-        return false;
+    if (a.panorama.frame != b.panorama.frame) return false;
     for (size_t i = 0; i < a.windows.size(); ++i)
         if (a.windows[i].corners != b.windows[i].corners || a.windows[i].face != b.windows[i].face) return false;
     return true;
@@ -29,7 +27,8 @@ bool same_options(const LightmapOptions& a, const LightmapOptions& b) {
            a.tess.level == b.tess.level && a.tess.max_error_px == b.tess.max_error_px;
 }
 void set_frame_uniform(int loc, const PanoramaFrame& f) {
-    glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom), 0.f);
+    glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom),
+                float(f.yaw_deg * 3.14159265358979323846 / 180.0));
 }
 } // namespace
 

@@ -143,7 +143,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
     glUniform3f(prog.uniform("u_ray_dx"), rdx.x, rdx.y, rdx.z);
     glUniform3f(prog.uniform("u_ray_dy"), rdy.x, rdy.y, rdy.z);
     glUniform4f(prog.uniform("u_frame"), frame.projection == Projection::cylindrical ? 1.f : 0.f, float(frame.top),
-                float(frame.bottom), 0.f);
+                float(frame.bottom), float(frame.yaw_deg * 3.14159265358979323846 / 180.0));
     glUniform2f(prog.uniform("u_pano_size"), float(pano.width), float(pano.height));
     glUniform1i(prog.uniform("u_photo"), 0);
     if (light) {

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <toml++/toml.h>
 #include "geometry/room_box.h"
+#include "scene/toml_read.h"
 
 namespace pl {
 
@@ -39,83 +40,7 @@ glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg) {
 
 namespace {
 
-// Collects the file name for messages and formats the one-line error.
-struct Reporter {
-    std::string file;
-    std::string* error;
-    bool fail(unsigned line, const std::string& key, const std::string& reason) const {
-        if (error) {
-            std::ostringstream s;
-            s << file << ':' << (line ? line : 1) << ": key '" << key << "': " << reason;
-            *error = one_line(s.str()); // a quoted multi-line TOML string must not split it
-        }
-        return false;
-    }
-};
-
-unsigned line_of(const toml::node& n) { return n.source().begin.line; }
-
-const char* type_name(const toml::node& n) {
-    if (n.is_string()) return "a string";
-    if (n.is_boolean()) return "a boolean";
-    if (n.is_array()) return "an array";
-    if (n.is_table()) return "a table";
-    if (n.is_date_time() || n.is_date() || n.is_time()) return "a date/time";
-    return "a value";
-}
-
-std::string fmt_num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-std::string fmt_vec(const glm::dvec3& v) {
-    return "(" + fmt_num(v.x) + ", " + fmt_num(v.y) + ", " + fmt_num(v.z) + ")";
-}
-
-// Rejects any key of `table` that is not in `allowed`.
-bool check_keys(const Reporter& r, const toml::table& table, const std::string& prefix,
-                std::initializer_list<std::string_view> allowed) {
-    for (auto&& [k, v] : table) {
-        bool known = false;
-        for (std::string_view a : allowed) known = known || k.str() == a;
-        if (!known) {
-            std::string list;
-            for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-            const unsigned line = k.source().begin.line ? k.source().begin.line : line_of(v);
-            return r.fail(line, prefix + std::string(k.str()),
-                          "unknown key (allowed here: " + list + ")");
-        }
-    }
-    return true;
-}
-
-bool get_number(const Reporter& r, const toml::node& n, const std::string& key, double* out) {
-    if (!n.is_number())
-        return r.fail(line_of(n), key, std::string("expected a number, got ") + type_name(n));
-    const double v = n.value<double>().value_or(NAN);
-    if (!std::isfinite(v)) return r.fail(line_of(n), key, "must be a finite number (got " + fmt_num(v) + ")");
-    *out = v;
-    return true;
-}
-
-bool get_vec3(const Reporter& r, const toml::node& n, const std::string& key, glm::dvec3* out) {
-    const toml::array* a = n.as_array();
-    if (!a || a->size() != 3) return r.fail(line_of(n), key, "expected an array of 3 numbers [x, y, z]");
-    for (int i = 0; i < 3; ++i) {
-        double v;
-        if (!get_number(r, (*a)[static_cast<size_t>(i)], key + "[" + std::to_string(i) + "]", &v)) return false;
-        (*out)[i] = v;
-    }
-    return true;
-}
-
-bool get_string(const Reporter& r, const toml::node& n, const std::string& key, std::string* out) {
-    const toml::value<std::string>* s = n.as_string();
-    if (!s) return r.fail(line_of(n), key, "expected a string");
-    *out = s->get();
-    return true;
-}
+using namespace tomlread;
 
 const toml::table* get_table(const Reporter& r, const toml::table& root, const std::string& key, bool required,
                              bool* ok) {
@@ -132,7 +57,14 @@ const toml::table* get_table(const Reporter& r, const toml::table& root, const s
 
 bool parse_panorama(const Reporter& r, const toml::table& t, const std::string& scene_path, bool check_image,
                     Panorama* out) {
-    if (!check_keys(r, t, "panorama.", {"image", "projection", "top", "bottom"})) return false;
+    if (!check_keys(r, t, "panorama.", {"image", "projection", "top", "bottom", "yaw_deg"})) return false;
+    if (const toml::node* yaw = t.get("yaw_deg")) {
+        double deg = 0.0;
+        if (!get_number(r, *yaw, "panorama.yaw_deg", &deg)) return false;
+        if (deg < -360.0 || deg > 360.0)
+            return r.fail(line_of(*yaw), "panorama.yaw_deg", "must be within [-360, 360] degrees (got " + fmt_num(deg) + ")");
+        out->frame.yaw_deg = deg;
+    }
     const unsigned tline = line_of(t);
     const toml::node* image = t.get("image");
     if (!image) return r.fail(tline, "panorama.image", "missing (the panorama image file, relative to the scene file)");

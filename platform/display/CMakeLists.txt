@@ -1,7 +1,7 @@
 # platform/display: the display seam (display.h) and its backends. headless (EGL surfaceless or
 # EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM comes from kms.cmake
 # (written by the kiosk helper) when it exists.
-add_library(pl_display STATIC display.cpp egl_context.cpp display_headless.cpp)
+add_library(pl_display STATIC display.cpp egl_context.cpp display_headless.cpp drm_list.cpp)
 target_link_libraries(pl_display PUBLIC PkgConfig::EGL PkgConfig::GLESV2 PRIVATE pl_warnings pl_log)
 target_include_directories(pl_display PUBLIC ${CMAKE_SOURCE_DIR}/platform)
 

@@ -8,7 +8,9 @@ add_library(pl_input STATIC
   mock_script.cpp
   backend_mock.cpp
   backend_keyboard.cpp
-  backend_missing.cpp)
+  backend_missing.cpp
+  device_list.cpp
+  device_probe.cpp)
 target_link_libraries(pl_input PUBLIC pl_log PRIVATE pl_warnings)
 
 set(PL_HAVE_GPIOD 0)

@@ -7,7 +7,7 @@ target_compile_definitions(pl_geometry_testutil PUBLIC PANOLIGHT_TRUTH_DIR="${PA
 target_link_libraries(pl_geometry_testutil PUBLIC pl_geometry PRIVATE pl_warnings)
 
 add_executable(geometry_tests test_projection.cpp test_scene.cpp test_oracle.cpp test_quads_random.cpp
-               test_stability.cpp)
+               test_stability.cpp test_fit.cpp test_yaw.cpp test_overlay.cpp)
 target_link_libraries(geometry_tests PRIVATE pl_geometry pl_geometry_testutil GTest::gtest_main pl_warnings)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -39,3 +39,8 @@ if(TARGET panolight AND EXISTS ${PANOLIGHT_TRUTH_DIR}/corner/scene.toml)
   add_test(NAME quads_cli_missing_scene COMMAND panolight quads --scene ${CMAKE_CURRENT_BINARY_DIR}/no-such-scene.toml)
   set_tests_properties(quads_cli_missing_scene PROPERTIES LABELS unit WILL_FAIL TRUE)
 endif()
+
+# `panolight fit`'s accuracy against the noise on the marks, as CSV (scripts/fit_accuracy_chart.py
+# draws docs/img/fit_accuracy.svg from it). A tool, not a test.
+add_executable(fit_accuracy fit_accuracy.cpp)
+target_link_libraries(fit_accuracy PRIVATE pl_geometry pl_warnings)

@@ -5,8 +5,9 @@ add_executable(test_input
   test_hid.cpp
   test_evdev.cpp
   test_mock.cpp
-  test_spec.cpp)
-target_link_libraries(test_input PRIVATE pl_input pl_warnings GTest::gtest_main)
+  test_spec.cpp
+  test_devices.cpp)
+target_link_libraries(test_input PRIVATE pl_input pl_display pl_warnings GTest::gtest_main)
 gtest_discover_tests(test_input TEST_PREFIX "input." PROPERTIES LABELS unit)
 
 if(PANOLIGHT_BENCH)
