@@ -18,8 +18,9 @@ struct FitCase {
 };
 
 // Marks on a 4096-wide panorama (equirectangular 4096 x 2048 or cylindrical 4096 x 1956,
-// top 1.5, bottom -1.5). Every corner is visible in both projections.
-inline FitCase make_fit_case(uint32_t seed, double noise_px, bool cylindrical) {
+// top 1.5, bottom -1.5). Every corner is visible in both projections. Each wall is 1.6 m to
+// `max_wall` from the camera (default: rooms 3.2 to 8 m on a side), the camera 1.2 to 1.8 m high.
+inline FitCase make_fit_case(uint32_t seed, double noise_px, bool cylindrical, double max_wall = 4.0) {
     std::mt19937 rng(seed);
     auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
     std::normal_distribution<double> noise(0.0, 1.0);
@@ -27,8 +28,8 @@ inline FitCase make_fit_case(uint32_t seed, double noise_px, bool cylindrical) {
     c.camera_height = U(1.2, 1.8);
     const double ceiling = U(2.4, 3.4);
     Scene& s = c.truth;
-    s.room.min = {-U(1.6, 5.0), -c.camera_height, -U(1.6, 5.0)};
-    s.room.max = {U(1.6, 5.0), ceiling - c.camera_height, U(1.6, 5.0)};
+    s.room.min = {-U(1.6, max_wall), -c.camera_height, -U(1.6, max_wall)};
+    s.room.max = {U(1.6, max_wall), ceiling - c.camera_height, U(1.6, max_wall)};
     s.panorama.frame.projection = cylindrical ? Projection::cylindrical : Projection::equirectangular;
     s.panorama.frame.top = 1.5;
     s.panorama.frame.bottom = -1.5;

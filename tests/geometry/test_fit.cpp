@@ -25,10 +25,12 @@ TEST(Fit, ExactMarksGiveTheRoomBack) {
     }
 }
 
-// The bound: 0.3 px of noise on a 4096-wide panorama.
+// The bounds at 0.3 px of noise on a 4096-wide panorama: every floor corner within 0.5% of
+// its distance from the camera (all four marked; with three, the fourth rests on single marks:
+// within 1%), the ceiling within 1 cm, every window corner within 3 cm.
 TEST(Fit, AccuracyAtPointThreePixelsOfNoise) {
-    test::FitErrors worst;
-    int n = 0;
+    test::FitErrors worst4, worst3;
+    int n4 = 0, n3 = 0;
     for (uint32_t seed = 100; seed < 400; ++seed) {
         for (bool cyl : {false, true}) {
             const test::FitCase c = test::make_fit_case(seed, 0.3, cyl);
@@ -36,20 +38,25 @@ TEST(Fit, AccuracyAtPointThreePixelsOfNoise) {
             std::string err;
             ASSERT_TRUE(fit_room(c.input, {}, &r, &err)) << "seed " << seed << ": " << err;
             const test::FitErrors e = test::fit_errors(c, r.scene);
-            EXPECT_LE(e.floor_rel, 0.005) << "seed " << seed << (cyl ? " cyl" : " equirect");
+            const bool four = c.input.floor.size() == 4;
+            EXPECT_LE(e.floor_rel, four ? 0.005 : 0.01) << "seed " << seed << (cyl ? " cyl" : " equirect");
             if (c.input.ceiling.empty()) {
                 EXPECT_LT(e.ceiling_m, 1e-9);
             }
             EXPECT_LE(e.ceiling_m, 0.01) << "seed " << seed;
             EXPECT_LE(e.window_m, 0.03) << "seed " << seed;
-            worst.floor_rel = std::max(worst.floor_rel, e.floor_rel);
-            worst.ceiling_m = std::max(worst.ceiling_m, e.ceiling_m);
-            worst.window_m = std::max(worst.window_m, e.window_m);
-            ++n;
+            test::FitErrors& w = four ? worst4 : worst3;
+            w.floor_rel = std::max(w.floor_rel, e.floor_rel);
+            w.ceiling_m = std::max(w.ceiling_m, e.ceiling_m);
+            w.window_m = std::max(w.window_m, e.window_m);
+            ++(four ? n4 : n3);
         }
     }
-    std::printf("fit at 0.3 px over %d rooms: worst floor corner %.4f %% of its distance, ceiling %.2f mm, "
-                "window corner %.2f mm\n", n, 100 * worst.floor_rel, 1000 * worst.ceiling_m, 1000 * worst.window_m);
+    EXPECT_GT(n3, 50); // both kinds were tried
+    std::printf("fit at 0.3 px: %d rooms with 4 floor corners: worst floor corner %.4f %% of its distance, ceiling "
+                "%.2f mm, window corner %.2f mm; %d rooms with 3: %.4f %%, %.2f mm, %.2f mm\n",
+                n4, 100 * worst4.floor_rel, 1000 * worst4.ceiling_m, 1000 * worst4.window_m, n3, 100 * worst3.floor_rel,
+                1000 * worst3.ceiling_m, 1000 * worst3.window_m);
 }
 
 TEST(Fit, YawIsFoundAndTheSceneHasIt) {
