@@ -289,8 +289,11 @@ AutoChoice choose_auto_input(const std::vector<FoundDevice>& devices) {
     };
     AutoChoice c;
     if (knobs.empty()) {
-        c.message = "input auto: no knob found (looked at " + std::to_string(devices.size()) +
-                    " GPIO chips, hidraw and evdev devices; `panolight devices` lists them)";
+        int gpio = 0, hid = 0, ev = 0;
+        for (const FoundDevice& d : devices) (d.kind == "gpio" ? gpio : d.kind == "hid" ? hid : ev) += 1;
+        c.message = "input auto: no knob found (" + std::to_string(gpio) + " GPIO chips, " + std::to_string(hid) +
+                    " hidraw devices, " + std::to_string(ev) +
+                    " evdev devices with rotary axes; `panolight devices` lists them)";
         return c;
     }
     const FoundDevice& best = *knobs.front();
