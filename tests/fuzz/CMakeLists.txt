@@ -94,6 +94,7 @@ function(pl_add_fuzzer name lib)
 endfunction()
 
 pl_add_fuzzer(fuzz_scene pl_geometry)
+pl_add_fuzzer(fuzz_fit pl_geometry)
 pl_add_fuzzer(fuzz_config pl_config)
 pl_add_fuzzer(fuzz_mock_script pl_input)
 pl_add_fuzzer(fuzz_hid pl_input)

@@ -25,6 +25,9 @@ TEST(YawRender, RolledPanoramaWithItsYawShowsTheSameView) {
                 const Image a = gl_view(pano, f0, cam, 160, 120);
                 const Image b = gl_view(rolled, f, cam, 160, 120);
                 EXPECT_LE(max_difference(a, b), 3) << "shift " << s << " yaw " << cam.yaw_deg;
+                // Tiled (the tiles a view needs are chosen through the turned projection too).
+                const Image t = gl_view(rolled, f, cam, 160, 120, 128);
+                EXPECT_LE(max_difference(a, t), 3) << "tiled, shift " << s << " yaw " << cam.yaw_deg;
             }
         }
     }
