@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +57,7 @@ std::vector<DrmCardInfo> list_drm_cards(const std::string& root,
     std::error_code ec;
     for (fs::directory_iterator it(cls, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string n = it->path().filename().string();
-        if (is_card(n)) cards.push_back({std::stoi(n.substr(4)), n});
+        if (is_card(n)) cards.push_back({static_cast<int>(std::strtol(n.c_str() + 4, nullptr, 10)), n});
     }
     std::sort(cards.begin(), cards.end());
     std::vector<DrmCardInfo> out;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,7 +44,7 @@ std::vector<std::pair<int, std::string>> numbered(const fs::path& dir, const std
         const std::string digits = n.substr(prefix.size());
         if (!std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
             continue;
-        out.push_back({std::stoi(digits), n});
+        out.push_back({static_cast<int>(std::strtol(digits.c_str(), nullptr, 10)), n});
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -209,7 +210,7 @@ bool has_bit(const std::string& text, int bit, int bits_per_long) {
     for (std::string w; s >> w;) words.push_back(w);
     const size_t word = static_cast<size_t>(bit / bits_per_long);
     if (word >= words.size()) return false;
-    const unsigned long long v = std::stoull(words[words.size() - 1 - word], nullptr, 16);
+    const unsigned long long v = std::strtoull(words[words.size() - 1 - word].c_str(), nullptr, 16); // junk: 0
     return (v >> (bit % bits_per_long)) & 1ULL;
 }
 
