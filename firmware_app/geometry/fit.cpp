@@ -8,14 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
-#include <numbers>
 #include "geometry/room_box.h"
 
 namespace pl {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSamePlacePx = 1.0;      // two marks closer than this are one place
 constexpr double kMinWallDistance = 0.1;  // metres: a lens closer to a wall is a degenerate fit
 
@@ -470,6 +469,25 @@ bool check_bound(const FitInput& in, const FitOptions& options, const FitResult&
                 error);
 }
 
+// The scene as written must load: the loader's window rules (convex, no three corners in a line)
+// also hold for marks that are not a rectangle. A rejection names the points file's window.
+bool check_scene_loads(const FitInput& in, const FitResult& result, std::string* error) {
+    Scene check;
+    std::string why;
+    if (parse_scene(fit_scene_toml(result, "image.jpg", ""), "fitted.toml", &check, &why, false)) return true;
+    const size_t at = why.find("key 'window[");
+    if (at != std::string::npos) {
+        const size_t w = std::strtoul(why.c_str() + at + 12, nullptr, 10);
+        const size_t colon = why.find("': ", at);
+        if (w < in.windows.size() && colon != std::string::npos)
+            return fail(in, in.windows[w].line, in.windows[w].key,
+                        "the fitted window is no scene window: " + why.substr(colon + 3) +
+                            " (are the corners in order around the opening?)",
+                        error);
+    }
+    return fail(in, 1, "fit", "the fitted scene does not load: " + why, error);
+}
+
 } // namespace
 
 glm::dvec2 scene_point_to_pixel(const PanoramaFrame& frame, int width, int height, const glm::dvec3& p) {
@@ -507,7 +525,8 @@ bool fit_room(const FitInput& in, const FitOptions& options, FitResult* result, 
         s.windows.push_back(std::move(win));
     }
     collect_residuals(in, m, result);
-    return check_bound(in, options, *result, error);
+    if (!check_bound(in, options, *result, error)) return false;
+    return check_scene_loads(in, *result, error);
 }
 
 std::string fit_scene_toml(const FitResult& r, const std::string& image, const std::string& comment) {

@@ -146,6 +146,16 @@ TEST(Fit, WindowAcrossTwoWalls) {
     EXPECT_NE(err.find("falls on no wall"), std::string::npos) << err;
 }
 
+// Found by fuzz_fit: corners not in order around the opening (so no rectangle) make a window the
+// scene loader refuses; the fit refuses it first, naming the window.
+TEST(Fit, WindowCornersOutOfOrder) {
+    FitInput in = good_input();
+    std::swap(in.windows[0].corners[1].px, in.windows[0].corners[2].px);
+    in.windows[0].corners.push_back({in.windows[0].corners[3].px + glm::dvec2(-2.0, 1.0), "fit.window[0].corners[4]", 1});
+    const std::string err = fit_error(in);
+    EXPECT_NE(err.find("key 'fit.window[0].corners': the fitted window is no scene window"), std::string::npos) << err;
+}
+
 TEST(Fit, TwoMarksOfOneRoomCorner) {
     FitInput in = good_input();
     in.floor.resize(3);
