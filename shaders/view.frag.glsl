@@ -1,5 +1,7 @@
-// view.frag.glsl: the panorama view. Per pixel: ray -> panorama uv (projection.glsl) -> this
-// tile's texel -> explicit-gradient sample, then the light map composited over the photo.
+// view.frag.glsl: the panorama view per pixel, where the view mesh (view_mesh.vert.glsl with
+// PL_EXACT) cannot carry it: the caps around the poles. Per pixel: ray -> panorama uv
+// (projection.glsl) -> this tile's texel -> explicit-gradient sample, then the light map
+// composited over the photo.
 // PL_IMPLICIT_SEAM: one GL_REPEAT texture, implicit derivatives with a seam-free choice of u.
 // Otherwise (tiles): explicit gradients; the panorama is drawn once per visible tile, each pixel
 // belongs to exactly one tile's core (half-open ranges in panorama pixels), the others discard.
@@ -12,15 +14,19 @@ uniform vec2 u_pano_size;     // panorama W, H in pixels
 uniform vec3 u_tile_map;      // x: tile centre column; y: texture x of that centre; z: texture y - panorama y
 uniform vec2 u_tile_inv_size; // 1 / tile texture size
 uniform vec4 u_tile_core;     // panorama pixel range [x, y) x [z, w) this tile draws
+uniform vec3 u_view_dir;      // unit view direction: the mesh's point scaled onto the image plane
 #ifdef PL_LIGHT
 uniform sampler2D u_light;
-uniform vec4 u_light_map;     // x: light map W, y: its border columns, z: texture width, w: gain
+uniform vec4 u_light_map;     // x, y: light map W, H (whole panorama); z, w: light-map texel of texture texel 0
+uniform vec4 u_light_tex;     // x, y: texture size; z: centre column of the lit range (texture x); w: gain
 uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
 #endif
 
 void main() {
     vec2 uv, uvdx, uvdy;
-    pl_dir_to_uv_grad(v_ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
+    // The ray at the image plane's scale (forward component 1), as u_ray_dx/dy's steps are.
+    vec3 ray = v_ray / dot(v_ray, u_view_dir);
+    pl_dir_to_uv_grad(ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
     vec4 colour;
 #ifdef PL_IMPLICIT_SEAM
     // One GL_REPEAT texture. u jumps from 1 to 0 at the seam and fract(u + 0.5) - 0.5 jumps at
@@ -71,14 +77,17 @@ void main() {
     colour = PL_TEXGRAD(u_photo, tc, gdx * u_tile_inv_size, gdy * u_tile_inv_size);
 #endif
 #ifdef PL_LIGHT
-    // The light map has a wrapped border column on each side, so bilinear is seamless too.
-    vec2 ltc = vec2((uv.x * u_light_map.x + u_light_map.y) / u_light_map.z, uv.y);
-    vec3 light = PL_TEX(u_light, ltc).rgb;
+    // Light-map column, wrapped to within half a turn of the lit range's centre: inside the
+    // texture where light is, outside (zero margin, clamped) elsewhere.
+    float lx = uv.x * u_light_map.x - u_light_map.z;
+    lx -= u_light_map.x * floor((lx - u_light_tex.z) / u_light_map.x + 0.5);
+    vec2 ltc = vec2(lx, uv.y * u_light_map.y - u_light_map.w) / u_light_tex.xy;
+    float light = PL_TEX(u_light, ltc).r;
 #ifdef PL_LIGHT_ALPHA
-    colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_map.w, 0.0, 1.0));
+    colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_tex.w, 0.0, 1.0));
 #else
     // photo * (1 + gain * light) in linear light, applied to the gamma-2.2 encoded photo.
-    colour.rgb = colour.rgb * pow(vec3(1.0) + u_light_map.w * light, vec3(1.0 / 2.2));
+    colour.rgb = colour.rgb * pow(1.0 + u_light_tex.w * light, 1.0 / 2.2);
 #endif
 #endif
     PL_FRAG_COLOUR = vec4(colour.rgb, 1.0);

@@ -1,7 +1,8 @@
-// cmd_bench.cpp: `panolight bench render` times, in one run, the panorama view pass at
-// 1280x720 and 1920x1080 (headless FBO) against a bare fullscreen textured blit of the same size
-// and prints the median frame times and their ratio (the aim is view <= 1.3 x blit). Every
-// frame ends in glFinish, so the time is the GPU's, not the command queue's.
+// cmd_bench.cpp: `panolight bench render` times, in one run, at 1280x720 and 1920x1080 (headless
+// FBO): a bare fullscreen textured blit of the same size, the view alone, the view with the sun
+// patch, and the full frame (view turning and sun relit every frame), and prints the medians and
+// each row's median ratio to the blit (aims: view <= 1.3 x blit, full frame <= 1.5 x). Every
+// draw ends in glFinish, so the time is the GPU's, not the command queue's.
 #include <CLI/CLI.hpp>
 #include <GLES2/gl2.h>
 #include <algorithm>
@@ -16,12 +17,14 @@
 #include "display/display.h"
 #include "render/blit_pass.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
 
 namespace pl {
 namespace {
 
 struct BenchArgs {
-    std::string what = "render", image;
+    std::string what = "render", image, scene = "content/brick_room/scene.toml";
+    bool synthetic = false;
     int frames = 40;
 };
 
@@ -53,24 +56,89 @@ GLuint make_blit_source(int w, int h) {
     return tex;
 }
 
-// Median milliseconds of `frames` draws, each finished with glFinish.
-double median_ms(int frames, const std::function<void(int)>& draw) {
-    for (int i = 0; i < 5; ++i) draw(i);
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// Each row's draw, timed to glFinish. Rows are timed in turn, round after round, so that a burst
+// of load from elsewhere on a shared machine hits all of them alike; each ratio is the median
+// of the per-round ratios to the blit of the same round.
+struct Row {
+    const char* name;
+    std::function<void(int)> draw;
+    std::vector<double> ms, ratio;
+};
+
+void time_rows(int frames, std::vector<Row>* rows) {
+    for (int i = 0; i < 3; ++i)
+        for (Row& r : *rows) r.draw(i);
     glFinish();
-    std::vector<double> ms;
     for (int i = 0; i < frames; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        draw(i);
-        glFinish();
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        for (Row& r : *rows) {
+            const auto t0 = std::chrono::steady_clock::now();
+            r.draw(i);
+            glFinish();
+            r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+        for (Row& r : *rows) r.ratio.push_back(r.ms.back() / rows->front().ms.back());
     }
-    std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-    return ms[ms.size() / 2];
+}
+
+std::string load_average() {
+    std::FILE* f = std::fopen("/proc/loadavg", "r");
+    char buf[128] = {0};
+    if (f) {
+        if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
+        std::fclose(f);
+    }
+    std::string s(buf);
+    while (!s.empty() && s.back() == '\n') s.pop_back();
+    return s.empty() ? "?" : s;
+}
+
+// An 8192 x 2048 cylindrical test pattern (square pixels at the horizon): minified at these
+// sizes, so it times the trilinear path.
+Image synthetic_panorama() {
+    Image pano;
+    pano.width = 8192;
+    pano.height = 2048;
+    pano.rgba.resize(size_t(pano.width) * pano.height * 4);
+    for (int j = 0; j < pano.height; ++j)
+        for (int i = 0; i < pano.width; ++i) {
+            unsigned char* p = &pano.rgba[(size_t(j) * pano.width + i) * 4];
+            p[0] = static_cast<unsigned char>(i * 7 + j);
+            p[1] = static_cast<unsigned char>(((i / 16 + j / 16) & 1) * 160 + 40);
+            p[2] = static_cast<unsigned char>(j / 8);
+            p[3] = 255;
+        }
+    return pano;
+}
+
+bool load_bench_panorama(const BenchArgs& a, PanoramaRenderer* renderer, Scene* scene, std::string* source,
+                         std::string* error) {
+    if (a.synthetic || !a.image.empty()) {
+        PanoramaFrame frame;
+        frame.projection = Projection::cylindrical;
+        frame.top = 3.14159265358979323846 / 4;
+        frame.bottom = -frame.top;
+        *source = a.synthetic ? "synthetic 8192x2048 cylindrical" : a.image + " (cylindrical, top pi/4)";
+        return a.synthetic ? renderer->load_panorama(synthetic_panorama(), frame, error)
+                           : renderer->load_panorama_file(a.image, frame, error);
+    }
+    if (!load_scene(a.scene, scene, error) || !renderer->load_scene(*scene, error)) return false;
+    *source = a.scene + " (" + std::to_string(renderer->panorama().width) + "x" +
+              std::to_string(renderer->panorama().height) + ")";
+    return true;
 }
 
 int run_bench(const BenchArgs& a) {
     if (a.what != "render") {
         std::fprintf(stderr, "bench: unknown benchmark '%s' (render)\n", a.what.c_str());
+        return exit_usage;
+    }
+    if (a.frames < 1) {
+        std::fprintf(stderr, "bench: --frames %d: at least 1\n", a.frames);
         return exit_usage;
     }
     DisplayOptions dopt;
@@ -84,58 +152,62 @@ int run_bench(const BenchArgs& a) {
         return exit_failure;
     }
     PanoramaRenderer renderer;
-    if (!renderer.init(RendererOptions{}, &error)) {
+    Scene scene;
+    std::string source;
+    if (!renderer.init(RendererOptions{}, &error) || !load_bench_panorama(a, &renderer, &scene, &source, &error)) {
         std::fprintf(stderr, "bench: %s\n", error.c_str());
         return exit_failure;
     }
-    // An 8192 x 2048 cylindrical panorama (square pixels at the horizon), or the given image.
-    PanoramaFrame frame;
-    frame.projection = Projection::cylindrical;
-    frame.top = 3.14159265358979323846 / 4;
-    frame.bottom = -frame.top;
-    bool ok = true;
-    std::string source = a.image;
-    if (!a.image.empty()) {
-        ok = renderer.load_panorama_file(a.image, frame, &error);
-    } else {
-        Image pano;
-        pano.width = 8192;
-        pano.height = 2048;
-        pano.rgba.resize(size_t(pano.width) * pano.height * 4);
-        for (int j = 0; j < pano.height; ++j)
-            for (int i = 0; i < pano.width; ++i) {
-                unsigned char* p = &pano.rgba[(size_t(j) * pano.width + i) * 4];
-                p[0] = static_cast<unsigned char>(i * 7 + j);
-                p[1] = static_cast<unsigned char>(((i / 16 + j / 16) & 1) * 160 + 40);
-                p[2] = static_cast<unsigned char>(j / 8);
-                p[3] = 255;
-            }
-        source = "synthetic 8192x2048 cylindrical";
-        ok = renderer.load_panorama(pano, frame, &error);
-    }
-    if (!ok) {
-        std::fprintf(stderr, "bench: %s\n", error.c_str());
-        return exit_failure;
-    }
+    const bool lit = a.image.empty() && !a.synthetic;
     BlitPass blit;
     if (!blit.init(renderer.caps(), &error)) {
         std::fprintf(stderr, "bench: %s\n", error.c_str());
         return exit_failure;
     }
-    std::printf("bench render: %s, %s; panorama %s; median of %d frames, glFinish each\n",
-                renderer.caps().version.c_str(), renderer.caps().renderer.c_str(), source.c_str(), a.frames);
-    std::printf("%-10s %12s %12s %8s\n", "size", "view ms", "blit ms", "ratio");
+    std::printf("bench render: %s, %s; panorama %s; %d rounds, glFinish after each draw; loadavg %s\n",
+                renderer.caps().version.c_str(), renderer.caps().renderer.c_str(), source.c_str(), a.frames,
+                load_average().c_str());
+    std::printf("%-10s %-34s %10s %10s %8s\n", "size", "row", "median ms", "blit ms", "x blit");
+    bool ok = true;
+    std::string draw_error;
     for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
         const Target target = make_target(w, h);
         const GLuint src = make_blit_source(w, h);
-        std::string draw_error;
-        const double view = median_ms(a.frames, [&](int i) {
-            // A slow pan, so every frame samples a new part of the panorama.
-            const Camera cam{double(i) * 1.5, 5.0, 60.0};
+        // The demo's work: the view turning (1 degree a frame, so every frame samples anew) over
+        // the sunlit wall and floor ahead; in the full frame the sun moves every frame too.
+        auto view = [&](int i) {
+            const Camera cam{-30.0 + double(i % 60), -12.0, 70.0};
             if (!renderer.draw(target.fbo, w, h, cam, &draw_error)) ok = false;
-        });
-        const double bare = median_ms(a.frames, [&](int) { blit.draw(src, target.fbo, w, h); });
-        std::printf("%4dx%-5d %12.2f %12.2f %8.2f\n", w, h, view, bare, view / bare);
+        };
+        int last_sun = 1; // the still-sun row shows the light the full frame drew last: no redraw
+        auto sun = [&](int i) {
+            Light l = scene.light;
+            l.azimuth_deg += 0.25 * double(i % 40);
+            if (!renderer.set_light(l, &draw_error)) ok = false;
+        };
+        std::vector<Row> rows;
+        rows.push_back({"bare blit (same size)", [&](int) { blit.draw(src, target.fbo, w, h); }, {}, {}});
+        rows.push_back({"view, photo only", [&](int i) {
+                            renderer.set_light(std::nullopt, &draw_error);
+                            view(i);
+                        }, {}, {}});
+        if (lit) {
+            rows.push_back({"view + sun patch (still sun)", [&](int i) {
+                                sun(last_sun);
+                                view(i);
+                            }, {}, {}});
+            rows.push_back({"full frame: view turning, sun moving", [&](int i) {
+                                last_sun = i + 1;
+                                sun(last_sun);
+                                view(i);
+                            }, {}, {}});
+        }
+        time_rows(a.frames, &rows);
+        for (const Row& r : rows)
+            std::printf("%4dx%-5d %-34s %10.2f %10.2f %8.2f\n", w, h, r.name, median(r.ms), median(rows.front().ms),
+                        median(r.ratio));
+        std::printf("%4dx%-5d mesh: %d vertices, %d triangles, %s\n", w, h, renderer.view().mesh_vertices(),
+                    renderer.view().mesh_triangles(), renderer.view().bilinear_only() ? "bilinear" : "trilinear");
         glDeleteFramebuffers(1, &target.fbo);
         glDeleteTextures(1, &target.texture);
         glDeleteTextures(1, &src);
@@ -144,6 +216,7 @@ int run_bench(const BenchArgs& a) {
             return exit_failure;
         }
     }
+    std::printf("loadavg at the end: %s\n", load_average().c_str());
     return exit_ok;
 }
 
@@ -151,10 +224,12 @@ CommandRun setup_bench(CLI::App& sub) {
     auto a = std::make_shared<BenchArgs>();
     sub.add_option("what", a->what, "Which benchmark: render (view pass vs bare blit)");
     sub.add_option("--frames", a->frames, "Frames per measurement (default 40)");
-    sub.add_option("--image", a->image, "Panorama to view (default: a synthetic 8192x2048)");
+    sub.add_option("--scene", a->scene, "Scene to view and light (default: the bundled room, from the source tree)");
+    sub.add_option("--image", a->image, "A panorama to view instead (cylindrical, top pi/4; no sun rows)");
+    sub.add_flag("--synthetic", a->synthetic, "View a synthetic 8192x2048 instead (minified: trilinear; no sun rows)");
     return [a]() { return run_bench(*a); };
 }
 
 } // namespace
-PL_COMMAND("bench", "Benchmarks: `bench render` times the view pass against a bare blit", setup_bench);
+PL_COMMAND("bench", "Benchmarks: `bench render` times the view and the full frame against a bare blit", setup_bench);
 } // namespace pl

@@ -134,7 +134,14 @@ bool LightmapPass::ensure_target(int width, int height, std::string* error) {
     }
     layer_.width = width;
     layer_.height = height;
-    layer_.border = kLightBorder;
+    layer_.x0 = -kLightBorder;
+    layer_.y0 = 0;
+    layer_.tex_width = tex_w;
+    layer_.tex_height = height;
+    layer_.lit_x0 = 0;
+    layer_.lit_x1 = width;
+    layer_.lit_y0 = 0;
+    layer_.lit_y1 = height;
     valid_ = false;
     return true;
 }
@@ -203,7 +210,7 @@ bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const Ligh
     glActiveTexture(GL_TEXTURE0);
     glUniform1i(prog.uniform("u_diffuse"), 0);
     glUniform1i(prog.uniform("u_alpha"), 1);
-    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(layer_.border), float(layer_.height));
+    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(kLightBorder), float(layer_.height));
     // Quads near the seam are drawn again one width left and right to fill the border columns.
     for (float shift : {-float(layer_.width), 0.f, float(layer_.width)}) {
         glUniform1f(prog.uniform("u_shift"), shift);
@@ -224,7 +231,7 @@ bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const Ligh
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     set_frame_uniform(prog.uniform("u_frame"), scene.panorama.frame);
-    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(layer_.border), float(layer_.height));
+    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(kLightBorder), float(layer_.height));
     const glm::vec3 rmin(scene.room.min), rmax(scene.room.max);
     glUniform3f(prog.uniform("u_room_min"), rmin.x, rmin.y, rmin.z);
     glUniform3f(prog.uniform("u_room_max"), rmax.x, rmax.y, rmax.z);
@@ -271,7 +278,7 @@ bool LightmapPass::read_back(std::vector<unsigned char>* out, int* channels, std
         *error = "light map not drawn yet";
         return false;
     }
-    const int tw = layer_.width + 2 * layer_.border;
+    const int tw = layer_.width + 2 * kLightBorder;
     std::vector<unsigned char> rgba(size_t(tw) * size_t(layer_.height) * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -286,7 +293,7 @@ bool LightmapPass::read_back(std::vector<unsigned char>* out, int* channels, std
     // FBO row r is panorama row r (see lightmap_quads.vert.glsl): no flip.
     for (int y = 0; y < layer_.height; ++y)
         for (int x = 0; x < layer_.width; ++x) {
-            const unsigned char* p = &rgba[(size_t(y) * tw + size_t(x + layer_.border)) * 4];
+            const unsigned char* p = &rgba[(size_t(y) * tw + size_t(x + kLightBorder)) * 4];
             unsigned char* o = &(*out)[(size_t(y) * layer_.width + size_t(x)) * size_t(*channels)];
             if (mask_) o[0] = p[0] >= 128 ? 255 : 0;
             else for (int k = 0; k < 3; ++k) o[k] = p[k];

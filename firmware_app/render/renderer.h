@@ -46,6 +46,7 @@ public:
     const PanoramaFrame& frame() const { return frame_; }
     const LightmapPass& lightmap() const { return lightmap_; }
     int tiles_drawn() const { return view_.tiles_drawn(); }
+    const ViewPass& view() const { return view_; }
     // Which sampling path the view uses: "gradients" (textureGrad), "implicit" (derivatives, the
     // seam-free u choice) or "bilinear" (no mipmaps).
     const char* sampling_path() const;

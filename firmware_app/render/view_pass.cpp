@@ -3,6 +3,9 @@
 #include <GLES2/gl2.h>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include "render/view_mesh.h"
 
 namespace pl {
 
@@ -18,13 +21,17 @@ unsigned make_fullscreen_triangle() {
 
 ViewPass::~ViewPass() {
     if (vbo_) glDeleteBuffers(1, &vbo_);
+    if (ibo_) glDeleteBuffers(1, &ibo_);
+    if (cap_vbo_) glDeleteBuffers(1, &cap_vbo_);
 }
 
 bool ViewPass::init(const GlCaps& caps, std::string* error) {
     caps_ = caps;
-    vbo_ = make_fullscreen_triangle();
-    // The program nearly every frame uses is built now, so a shader error shows at start-up.
-    if (!program(caps.implicit_mipmaps ? "#define PL_IMPLICIT_SEAM 1\n#define PL_LIGHT 1\n" : "#define PL_LIGHT 1\n")) {
+    glGenBuffers(1, &vbo_);
+    glGenBuffers(1, &ibo_);
+    glGenBuffers(1, &cap_vbo_);
+    // The programs nearly every frame uses are built now, so a shader error shows at start-up.
+    if (!program("") || !program("#define PL_LIGHT 1\n") || !program("#define PL_EXACT 1\n#define PL_LIGHT 1\n")) {
         *error = build_error_;
         return false;
     }
@@ -36,7 +43,10 @@ const GlProgram* ViewPass::program(const std::string& defines) {
     if (it == programs_.end()) {
         auto p = std::make_unique<GlProgram>();
         std::string error;
-        if (!p->build(caps_, {"fullscreen.vert.glsl"}, {"projection.glsl", "view.frag.glsl"}, defines, {"a_ndc"}, &error)) {
+        const bool exact = defines.find("PL_EXACT") != std::string::npos;
+        const std::vector<std::string> fs =
+            exact ? std::vector<std::string>{"projection.glsl", "view.frag.glsl"} : std::vector<std::string>{"view_mesh.frag.glsl"};
+        if (!p->build(caps_, {"view_mesh.vert.glsl"}, fs, defines, {"a_pos", "a_tc", "a_ltc"}, &error)) {
             build_error_ = error;
             p.reset();
         }
@@ -109,61 +119,81 @@ std::vector<int> visible_tiles(const PanoramaTexture& pano, const PanoramaFrame&
     return out;
 }
 
-bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb,
-                    int width, int height, const LightLayer* light, const CompositeOptions& composite,
-                    std::string* error) {
-    std::string defines;
-    // Explicit gradients where the GPU has them (exact LOD, pole anisotropy cap, tiles equal to
-    // untiled); else bilinear, or (experimental) implicit derivatives with the seam-free u choice.
-    if (caps_.implicit_mipmaps && pano.border == 0 && pano.tiles.size() == 1)
-        defines += "#define PL_IMPLICIT_SEAM 1\n";
+void ViewPass::set_camera(const GlProgram& prog, const CameraRays& rays, int width, int height) {
+    const glm::vec3 f(rays.forward);
+    const glm::vec3 cx(rays.right / glm::dot(rays.right, rays.right)), cy(rays.up / glm::dot(rays.up, rays.up));
+    glUniform3f(prog.uniform("u_forward"), f.x, f.y, f.z);
+    glUniform3f(prog.uniform("u_clip_x"), cx.x, cx.y, cx.z);
+    glUniform3f(prog.uniform("u_clip_y"), cy.x, cy.y, cy.z);
+    glUniform1i(prog.uniform("u_photo"), 0);
+    const glm::vec3 rdx(rays.right * (2.0 / width)), rdy(rays.up * (2.0 / height));
+    glUniform3f(prog.uniform("u_ray_dx"), rdx.x, rdx.y, rdx.z);
+    glUniform3f(prog.uniform("u_ray_dy"), rdy.x, rdy.y, rdy.z);
+    glUniform3f(prog.uniform("u_view_dir"), f.x, f.y, f.z);
+}
+
+namespace {
+void set_light_uniforms(const GlProgram& prog, const LightLayer& light, const CompositeOptions& composite) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, light.texture);
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(prog.uniform("u_light"), 1);
+    glUniform1f(prog.uniform("u_light_gain"), float(composite.gain));
+    glUniform4f(prog.uniform("u_light_map"), float(light.width), float(light.height), float(light.x0), float(light.y0));
+    glUniform4f(prog.uniform("u_light_tex"), float(light.tex_width), float(light.tex_height),
+                float(0.5 * (light.lit_x0 + light.lit_x1) - light.x0), float(composite.gain));
+    glUniform3f(prog.uniform("u_light_colour"), float(composite.colour.x), float(composite.colour.y),
+                float(composite.colour.z));
+}
+
+void mesh_attributes(size_t first_vertex) {
+    const GLsizei stride = sizeof(MeshVertex);
+    const char* base = reinterpret_cast<const char*>(first_vertex * sizeof(MeshVertex));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, base);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, tx));
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, lx));
+}
+
+std::string light_defines(const LightLayer* light, const CompositeOptions& composite) {
+    if (!light) return "";
+    return composite.mode == Composite::alpha ? "#define PL_LIGHT 1\n#define PL_LIGHT_ALPHA 1\n" : "#define PL_LIGHT 1\n";
+}
+} // namespace
+
+void ViewPass::set_min_filter(const PanoramaTexture& pano, bool trilinear) {
+    if (!pano.mipmapped) return;
+    for (const TextureTile& tile : pano.tiles) {
+        auto it = trilinear_now_.find(tile.texture);
+        if (it != trilinear_now_.end() && it->second == trilinear) continue;
+        glBindTexture(GL_TEXTURE_2D, tile.texture);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        trilinear_now_[tile.texture] = trilinear;
+    }
+}
+
+bool ViewPass::draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
+                         int height, const LightLayer* light, const CompositeOptions& composite, size_t cap_count,
+                         std::string* error) {
+    std::string defines = "#define PL_EXACT 1\n" + light_defines(light, composite);
     if (frame.projection == Projection::equirectangular) defines += "#define PL_POLES 1\n";
-    if (light) defines += "#define PL_LIGHT 1\n";
-    if (light && composite.mode == Composite::alpha) defines += "#define PL_LIGHT_ALPHA 1\n";
-    const GlProgram* program_ptr = program(defines);
-    if (!program_ptr) {
+    const GlProgram* p = program(defines);
+    if (!p) {
         *error = build_error_;
         return false;
     }
-    const GlProgram& prog = *program_ptr;
-    const CameraRays rays = camera_rays(camera, double(width) / double(height));
-    glBindFramebuffer(GL_FRAMEBUFFER, fb);
-    glViewport(0, 0, width, height);
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
+    const GlProgram& prog = *p;
     glUseProgram(prog.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    const glm::vec3 f(rays.forward), r(rays.right), u(rays.up);
-    glUniform3f(prog.uniform("u_forward"), f.x, f.y, f.z);
-    glUniform3f(prog.uniform("u_right"), r.x, r.y, r.z);
-    glUniform3f(prog.uniform("u_up"), u.x, u.y, u.z);
-    const glm::vec3 rdx = r * (2.0f / float(width)), rdy = u * (2.0f / float(height));
-    glUniform3f(prog.uniform("u_ray_dx"), rdx.x, rdx.y, rdx.z);
-    glUniform3f(prog.uniform("u_ray_dy"), rdy.x, rdy.y, rdy.z);
+    set_camera(prog, rays, width, height);
     glUniform4f(prog.uniform("u_frame"), frame.projection == Projection::cylindrical ? 1.f : 0.f, float(frame.top),
                 float(frame.bottom), 0.f);
     glUniform2f(prog.uniform("u_pano_size"), float(pano.width), float(pano.height));
-    glUniform1i(prog.uniform("u_photo"), 0);
-    if (light) {
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D, light->texture);
-        glUniform1i(prog.uniform("u_light"), 1);
-        glUniform4f(prog.uniform("u_light_map"), float(light->width), float(light->border),
-                    float(light->width + 2 * light->border), float(composite.gain));
-        glUniform3f(prog.uniform("u_light_colour"), float(composite.colour.x), float(composite.colour.y),
-                    float(composite.colour.z));
-        glActiveTexture(GL_TEXTURE0);
-    }
-    const std::vector<int> tiles = visible_tiles(pano, frame, rays);
-    if (tiles.size() < pano.tiles.size() || pano.tiles.size() > 1) {
-        glClearColor(0.f, 0.f, 0.f, 1.f);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
-    for (int t : tiles) {
+    if (light) set_light_uniforms(prog, *light, composite);
+    glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);
+    mesh_attributes(0);
+    // Each pixel belongs to one tile's core; the others discard (as the whole view did before).
+    for (size_t t = 0; t < pano.tiles.size(); ++t) {
         const TextureTile& tile = pano.tiles[t];
-        const int col = t % pano.columns, row = t / pano.columns;
+        const int col = int(t) % pano.columns, row = int(t) / pano.columns;
         const float cx = float(tile.core.x0) + 0.5f * float(tile.core.w);
         glBindTexture(GL_TEXTURE_2D, tile.texture);
         glUniform3f(prog.uniform("u_tile_map"), cx, 0.5f * float(tile.core.w) + float(pano.border),
@@ -173,10 +203,72 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
         glUniform4f(prog.uniform("u_tile_core"), col == 0 ? -open : float(tile.core.x0),
                     col == pano.columns - 1 ? open : float(tile.core.x0 + tile.core.w),
                     row == 0 ? -open : float(tile.core.y0), row == pano.rows - 1 ? open : float(tile.core.y0 + tile.core.h));
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(cap_count));
     }
-    tiles_drawn_ = int(tiles.size());
-    glDisableVertexAttribArray(0);
+    return true;
+}
+
+bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb,
+                    int width, int height, const LightLayer* light_in, const CompositeOptions& composite,
+                    std::string* error) {
+    const LightLayer* light = light_in && !light_in->empty() && light_in->texture ? light_in : nullptr;
+    const CameraRays rays = camera_rays(camera, double(width) / double(height));
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
+    const GlProgram* plain = program("");
+    const GlProgram* lit = light ? program(light_defines(light, composite)) : nullptr;
+    if (!plain || (light && !lit)) {
+        *error = build_error_;
+        return false;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glViewport(0, 0, width, height);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    // Plain bilinear when no pixel of the view minifies (the usual kiosk view): the same fetch as
+    // a bare blit. Trilinear (implicit LOD, continuous across the seam: the mesh's u never jumps
+    // inside a triangle) only where some pixel spans more than one texel.
+    bilinear_only_ = !(pano.mipmapped && mesh.max_footprint > 1.0) || getenv("PL_FORCE_BILINEAR");
+    set_min_filter(pano, !bilinear_only_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(MeshVertex)), mesh.vertices.data(),
+                 GL_STREAM_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(unsigned short)), mesh.indices.data(),
+                 GL_STREAM_DRAW);
+    for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+    std::vector<char> used(pano.tiles.size(), 0);
+    for (const GlProgram* prog : {plain, lit}) {
+        if (!prog) continue;
+        const bool want_lit = prog == lit;
+        glUseProgram(prog->id());
+        set_camera(*prog, rays, width, height);
+        if (want_lit) set_light_uniforms(*prog, *light, composite);
+        int bound = -1;
+        for (const MeshPiece& piece : mesh.pieces) {
+            if (piece.lit != want_lit || piece.index_count == 0) continue;
+            if (piece.tile != bound) {
+                glBindTexture(GL_TEXTURE_2D, pano.tiles[size_t(piece.tile)].texture);
+                bound = piece.tile;
+            }
+            used[size_t(piece.tile)] = 1;
+            mesh_attributes(size_t(piece.first_vertex));
+            glDrawElements(GL_TRIANGLES, piece.index_count, GL_UNSIGNED_SHORT,
+                           reinterpret_cast<const void*>(size_t(piece.first_index) * sizeof(unsigned short)));
+        }
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    caps_drawn_ = !mesh.cap_vertices.empty();
+    if (caps_drawn_) {
+        glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.cap_vertices.size() * sizeof(MeshVertex)),
+                     mesh.cap_vertices.data(), GL_STREAM_DRAW);
+        if (!draw_caps(pano, frame, rays, width, height, light, composite, mesh.cap_vertices.size(), error)) return false;
+        std::fill(used.begin(), used.end(), 1);
+    }
+    tiles_drawn_ = int(std::count(used.begin(), used.end(), 1));
+    mesh_vertices_ = int(mesh.vertices.size());
+    mesh_triangles_ = int(mesh.indices.size() / 3 + mesh.cap_vertices.size() / 3);
+    for (GLuint a = 0; a < 3; ++a) glDisableVertexAttribArray(a);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     if (std::string e = gl_error_message("view pass"); !e.empty()) {
         *error = e;

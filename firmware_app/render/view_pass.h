@@ -1,6 +1,7 @@
-// view_pass.h: the panorama view, one draw per visible tile (one draw when untiled): per-pixel
-// camera ray -> panorama texel, explicit-gradient mip sampling (no seam at the azimuth wrap),
-// and the light map composited over the photo.
+// view_pass.h: the panorama view: the view mesh (view_mesh.h) with a plain texture fetch per pixel
+// (bilinear where the whole view magnifies, trilinear only where it minifies), the light map
+// composited only on the mesh pieces inside its lit rectangle, and near a pole the per-pixel
+// shader (explicit-gradient mip sampling, view.frag.glsl).
 #pragma once
 #include <map>
 #include <memory>
@@ -14,13 +15,20 @@
 
 namespace pl {
 
-// A light map texture in the panorama's own projection and extent, `border` wrapped columns on
-// each side (lightmap_pass.h makes them).
+// A light map in the panorama's own projection and extent (lightmap_pass.h makes it). Its texture
+// holds only the part where light can fall: texture texel (0, 0) is light-map texel (x0, y0).
 struct LightLayer {
     unsigned texture = 0;
-    int width = 0;  // panorama-space columns (without the border)
+    int width = 0;  // the whole light map's texels (the panorama's extent at this resolution)
     int height = 0;
-    int border = 0;
+    int x0 = 0, y0 = 0;
+    int tex_width = 0, tex_height = 0;
+    // Where light can be, in light-map texels, x unwrapped (lit_x1 may pass width); a zero margin
+    // around it inside the texture. lit_x1 - lit_x0 == width: the whole turn (then the texture
+    // has one wrapped column on each side). Empty: nothing is lit, nothing is composited.
+    int lit_x0 = 0, lit_x1 = 0, lit_y0 = 0, lit_y1 = 0;
+    bool empty() const { return lit_x1 <= lit_x0 || lit_y1 <= lit_y0; }
+    bool full_width() const { return lit_x1 - lit_x0 >= width; }
 };
 
 enum class Composite { multiply, alpha };
@@ -44,15 +52,31 @@ public:
     bool draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb, int width,
               int height, const LightLayer* light, const CompositeOptions& composite, std::string* error);
     int tiles_drawn() const { return tiles_drawn_; }
+    // Of the last draw: mesh vertices and triangles, whether the photo was sampled bilinear only
+    // (the whole view magnified) and whether per-pixel caps were drawn.
+    int mesh_vertices() const { return mesh_vertices_; }
+    int mesh_triangles() const { return mesh_triangles_; }
+    bool bilinear_only() const { return bilinear_only_; }
+    bool caps_drawn() const { return caps_drawn_; }
 
 private:
-    // The program for these #defines, built on first use (null and build_error_ on failure).
+    // The program for these #defines, built on first use (null and build_error_ on failure):
+    // the mesh's plain fetch, or with PL_EXACT the per-pixel shader.
     const GlProgram* program(const std::string& defines);
+    void set_camera(const GlProgram& prog, const CameraRays& rays, int width, int height);
+    bool draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
+                   int height, const LightLayer* light, const CompositeOptions& composite, size_t cap_count,
+                   std::string* error);
+    void set_min_filter(const PanoramaTexture& pano, bool trilinear);
     GlCaps caps_;
     std::map<std::string, std::unique_ptr<GlProgram>> programs_;
     std::string build_error_;
-    unsigned vbo_ = 0;
+    unsigned vbo_ = 0, ibo_ = 0, cap_vbo_ = 0;
     int tiles_drawn_ = 0;
+    int mesh_vertices_ = 0, mesh_triangles_ = 0;
+    bool bilinear_only_ = false, caps_drawn_ = false;
+    // The min filter each tile texture has now (glTexParameteri only on a change).
+    std::map<unsigned, bool> trilinear_now_;
 };
 
 // Indices of the tiles a view can touch (conservative: a grid of rays with margins, every tile

@@ -1,0 +1,328 @@
+// view_mesh.cpp: the view mesh (see view_mesh.h).
+#include "render/view_mesh.h"
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include "render/view_pass.h"
+
+namespace pl {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// What the view can see: u (unwrapped, u0 < u1, at most one turn) and cylinder height y, and
+// whether it reaches past the caps' elevation above or below.
+struct ViewRange {
+    double u0 = 0, u1 = 0, y0 = 0, y1 = 0;
+    bool cap_top = false, cap_bottom = false;
+    double max_footprint = 0;
+};
+
+double wrap_half(double x) { return x - std::floor(x + 0.5); } // into [-0.5, 0.5)
+
+glm::dvec3 ndc_ray(const CameraRays& rays, double x, double y) { return rays.forward + x * rays.right + y * rays.up; }
+
+bool pole_in_view(const CameraRays& rays, double sign) {
+    const glm::dvec3 f = glm::normalize(rays.forward), r = glm::normalize(rays.right), u = glm::normalize(rays.up);
+    const double th = glm::length(rays.right), tv = glm::length(rays.up);
+    const glm::dvec3 pole(0, sign, 0);
+    const double z = glm::dot(pole, f);
+    return z > 0 && std::abs(glm::dot(pole, r)) <= th * z * 1.1 + 1e-6 && std::abs(glm::dot(pole, u)) <= tv * z * 1.1 + 1e-6;
+}
+
+// The azimuth and height extremes of a pinhole view lie on the image's border unless a pole is
+// inside it (the level lines of both are lines and conics through the poles' images), so the
+// border is sampled densely and padded.
+ViewRange view_range(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
+                     int height) {
+    ViewRange v;
+    const double y_cap = std::tan(kCapElevationDeg * kPi / 180.0);
+    const glm::dvec3 f = rays.forward;
+    const double uf = std::atan2(f.x, -f.z) / (2 * kPi) + 0.5;
+    double dmin = 1, dmax = -1, ymin = 1e300, ymax = -1e300;
+    constexpr int N = 128;
+    for (int e = 0; e < 4; ++e)
+        for (int k = 0; k <= N; ++k) {
+            const double s = -1.0 + 2.0 * k / N;
+            const double x = e == 0 ? s : e == 1 ? s : e == 2 ? -1.0 : 1.0;
+            const double y = e == 0 ? -1.0 : e == 1 ? 1.0 : s;
+            const glm::dvec3 d = ndc_ray(rays, x, y);
+            const double rho = std::hypot(d.x, d.z);
+            const double du = wrap_half(std::atan2(d.x, -d.z) / (2 * kPi) + 0.5 - uf);
+            dmin = std::min(dmin, du);
+            dmax = std::max(dmax, du);
+            const double h = rho > 1e-300 ? d.y / rho : (d.y > 0 ? 1e300 : -1e300);
+            ymin = std::min(ymin, h);
+            ymax = std::max(ymax, h);
+        }
+    const bool top = pole_in_view(rays, 1.0), bottom = pole_in_view(rays, -1.0);
+    if (top) ymax = 1e300;
+    if (bottom) ymin = -1e300;
+    const double pad_u = 0.02 * (dmax - dmin) + 2.0 / pano.width;
+    if (top || bottom || dmax - dmin + 2 * pad_u >= 1.0) {
+        // A whole turn, from a multiple of 1/4096 so that u0 and u1 = u0 + 1 are exact floats and
+        // the vertex shader's fract() puts the closing column exactly onto the first.
+        v.u0 = std::floor((uf - 0.5) * 4096.0) / 4096.0;
+        v.u1 = v.u0 + 1.0;
+    } else {
+        v.u0 = uf + dmin - pad_u;
+        v.u1 = uf + dmax + pad_u;
+    }
+    const double pad_y = 0.03 * std::min(ymax - ymin, 10.0) + 0.01;
+    v.y0 = ymin - pad_y;
+    v.y1 = ymax + pad_y;
+    if (v.y1 > y_cap) {
+        v.y1 = y_cap;
+        v.cap_top = true;
+    }
+    if (v.y0 < -y_cap) {
+        v.y0 = -y_cap;
+        v.cap_bottom = true;
+    }
+    // The largest footprint in texels per pixel (GL's isotropic LOD: the longer of the two
+    // screen-axis derivatives), on a 9 x 9 grid including the border.
+    for (int j = 0; j <= 8; ++j)
+        for (int i = 0; i <= 8; ++i) {
+            const double x = -1.0 + i / 4.0, y = -1.0 + j / 4.0;
+            const double ex = 2.0 / width, ey = 2.0 / height;
+            const glm::dvec2 c = direction_to_uv(frame, ndc_ray(rays, x, y));
+            const glm::dvec2 a = direction_to_uv(frame, ndc_ray(rays, x + ex, y));
+            const glm::dvec2 b = direction_to_uv(frame, ndc_ray(rays, x, y + ey));
+            const glm::dvec2 dx((wrap_half(a.x - c.x)) * pano.width, (a.y - c.y) * pano.height);
+            const glm::dvec2 dy((wrap_half(b.x - c.x)) * pano.width, (b.y - c.y) * pano.height);
+            v.max_footprint = std::max(v.max_footprint, std::max(glm::length(dx), glm::length(dy)));
+        }
+    return v;
+}
+
+// Columns every 2 pi / N: a facet's chord sits inside the cylinder by 1 - cos(pi / N), which moves
+// the height seen through it, and so v, by y (1 / cos - 1) ~ y (pi / N)^2 / 2.
+int column_count(const PanoramaTexture& pano, const PanoramaFrame& frame, const ViewRange& r, double eps) {
+    double texels_per_y; // |dv/dy| * H at the worst height
+    if (frame.projection == Projection::cylindrical) {
+        texels_per_y = std::max(std::abs(r.y0), std::abs(r.y1)) * pano.height / std::abs(frame.top - frame.bottom);
+    } else {
+        texels_per_y = 0.5 * pano.height / kPi; // y / (1 + y^2) <= 1/2, elevation in texels
+    }
+    const double half = std::sqrt(2.0 * eps / std::max(texels_per_y, 1e-9)); // pi / N
+    int n = 64;
+    while (n < 16384 && kPi / n > half) n *= 2;
+    return n;
+}
+
+// Rows: none needed for cylindrical (v is linear in y). Equirectangular: v = atan(y) is
+// interpolated linearly in y between rows, off by dtheta^2 tan(theta) / 4 radians at most.
+std::vector<double> row_grid(const PanoramaTexture& pano, const PanoramaFrame& frame, const ViewRange& r, double eps) {
+    std::vector<double> ys{r.y0};
+    if (frame.projection == Projection::equirectangular) {
+        const double texels_per_rad = pano.height / kPi;
+        const double max_step = 4.0 * kPi / 180.0;
+        double th = std::atan(r.y0);
+        const double th1 = std::atan(r.y1);
+        while (th < th1) {
+            // The step's worst tangent is at its end farther from the horizon.
+            double step = max_step;
+            for (int it = 0; it < 3; ++it) {
+                const double t = std::max(std::abs(th), std::abs(th + step));
+                step = std::min(max_step, std::sqrt(4.0 * eps / (texels_per_rad * std::max(std::tan(t), 1e-6))));
+            }
+            th += step;
+            if (th < th1) ys.push_back(std::tan(th));
+        }
+    }
+    ys.push_back(r.y1);
+    return ys;
+}
+
+void add_sorted(std::vector<double>* v, double x, double lo, double hi) {
+    if (x > lo && x < hi) v->push_back(x);
+}
+void sort_unique(std::vector<double>* v) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end(), [](double a, double b) { return b - a < 1e-12; }), v->end());
+}
+
+// A run of grid lines between two cuts, and what it samples.
+struct Span {
+    int first = 0, last = 0; // indices into the line list (inclusive)
+    int tile = 0;            // tile column (or row) index
+    double wrap = 0;         // u: the whole turns subtracted for the tile's texture
+    bool lit = false;
+    double light_wrap = 0;   // u: the whole turns subtracted for the light map
+};
+
+} // namespace
+
+double mesh_v_of_y(const PanoramaFrame& frame, double y) {
+    if (frame.projection == Projection::cylindrical) return (frame.top - y) / (frame.top - frame.bottom);
+    return 0.5 - std::atan(y) / kPi;
+}
+
+double mesh_y_of_v(const PanoramaFrame& frame, double v) {
+    if (frame.projection == Projection::cylindrical) return frame.top - v * (frame.top - frame.bottom);
+    return std::tan((0.5 - v) * kPi);
+}
+
+namespace {
+
+std::vector<Span> column_spans(const PanoramaTexture& pano, const LightLayer* light, const std::vector<double>& us,
+                               const std::vector<char>& is_cut) {
+    std::vector<Span> spans;
+    int start = 0;
+    for (int i = 1; i < int(us.size()); ++i) {
+        if (!is_cut[size_t(i)] && i + 1 < int(us.size())) continue;
+        Span s;
+        s.first = start;
+        s.last = i;
+        const double mid = 0.5 * (us[size_t(start)] + us[size_t(i)]);
+        s.wrap = std::floor(mid);
+        const double px = (mid - s.wrap) * pano.width;
+        for (int c = 0; c < pano.columns; ++c) {
+            const TileRect& core = pano.tiles[size_t(c)].core;
+            if (px >= core.x0 && px < core.x0 + core.w) s.tile = c;
+        }
+        if (light && !light->empty()) {
+            const double lx = mid * light->width;
+            const double k = std::floor((lx - light->lit_x0) / light->width);
+            s.light_wrap = k;
+            s.lit = lx - k * light->width < light->lit_x1;
+        }
+        spans.push_back(s);
+        start = i;
+    }
+    return spans;
+}
+
+std::vector<Span> row_spans(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
+                            const std::vector<double>& ys, const std::vector<char>& is_cut) {
+    std::vector<Span> spans;
+    int start = 0;
+    for (int i = 1; i < int(ys.size()); ++i) {
+        if (!is_cut[size_t(i)] && i + 1 < int(ys.size())) continue;
+        Span s;
+        s.first = start;
+        s.last = i;
+        const double vmid = mesh_v_of_y(frame, 0.5 * (ys[size_t(start)] + ys[size_t(i)]));
+        const double py = vmid * pano.height;
+        s.tile = 0;
+        for (int r = 1; r < pano.rows; ++r)
+            if (py >= pano.tiles[size_t(r * pano.columns)].core.y0) s.tile = r;
+        if (light && !light->empty()) {
+            const double ly = vmid * light->height;
+            s.lit = ly >= light->lit_y0 && ly < light->lit_y1;
+        }
+        spans.push_back(s);
+        start = i;
+    }
+    return spans;
+}
+
+} // namespace
+
+ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
+                         int height, const LightLayer* light, double eps) {
+    ViewMesh mesh;
+    const ViewRange range = view_range(pano, frame, rays, width, height);
+    mesh.max_footprint = range.max_footprint;
+    const int n = column_count(pano, frame, range, eps);
+    // Column lines: the grid, the view's ends and every cut (seam, tile and light-map edges).
+    std::vector<double> us{range.u0, range.u1}, cuts;
+    for (int k = int(std::ceil(range.u0 * n)); k <= int(std::floor(range.u1 * n)); ++k) us.push_back(double(k) / n);
+    for (int m = int(std::floor(range.u0)) - 1; m <= int(std::ceil(range.u1)); ++m) {
+        add_sorted(&cuts, m, range.u0, range.u1);
+        for (int c = 1; c < pano.columns; ++c)
+            add_sorted(&cuts, m + double(pano.tiles[size_t(c)].core.x0) / pano.width, range.u0, range.u1);
+        if (light && !light->empty() && !light->full_width()) {
+            add_sorted(&cuts, m + double(light->lit_x0) / light->width, range.u0, range.u1);
+            add_sorted(&cuts, m + double(light->lit_x1) / light->width, range.u0, range.u1);
+        }
+    }
+    if (light && !light->empty() && light->full_width())
+        for (int m = int(std::floor(range.u0)) - 1; m <= int(std::ceil(range.u1)); ++m)
+            add_sorted(&cuts, m + double(light->lit_x0) / light->width, range.u0, range.u1);
+    us.insert(us.end(), cuts.begin(), cuts.end());
+    sort_unique(&us);
+    sort_unique(&cuts);
+    std::vector<char> ucut(us.size(), 0);
+    for (size_t i = 0; i < us.size(); ++i) ucut[i] = std::binary_search(cuts.begin(), cuts.end(), us[i]) ? 1 : 0;
+
+    std::vector<double> ys = row_grid(pano, frame, range, eps), ycuts;
+    for (int r = 1; r < pano.rows; ++r)
+        add_sorted(&ycuts, mesh_y_of_v(frame, double(pano.tiles[size_t(r * pano.columns)].core.y0) / pano.height),
+                   range.y0, range.y1);
+    if (light && !light->empty()) {
+        add_sorted(&ycuts, mesh_y_of_v(frame, double(light->lit_y0) / light->height), range.y0, range.y1);
+        add_sorted(&ycuts, mesh_y_of_v(frame, double(light->lit_y1) / light->height), range.y0, range.y1);
+    }
+    ys.insert(ys.end(), ycuts.begin(), ycuts.end());
+    sort_unique(&ys);
+    sort_unique(&ycuts);
+    std::vector<char> ycut(ys.size(), 0);
+    for (size_t i = 0; i < ys.size(); ++i) ycut[i] = std::binary_search(ycuts.begin(), ycuts.end(), ys[i]) ? 1 : 0;
+    std::vector<double> vs(ys.size());
+    for (size_t i = 0; i < ys.size(); ++i) vs[i] = mesh_v_of_y(frame, ys[i]);
+    mesh.columns = int(us.size());
+    mesh.rows = int(ys.size());
+
+    const std::vector<Span> cols = column_spans(pano, light, us, ucut);
+    const std::vector<Span> rows = row_spans(pano, frame, light, ys, ycut);
+    for (const Span& rs : rows)
+        for (const Span& cs : cols) {
+            const int tile_index = rs.tile * pano.columns + cs.tile;
+            const TextureTile& tile = pano.tiles[size_t(tile_index)];
+            const int nc = cs.last - cs.first + 1;
+            // Rows in bands of at most 65536 vertices (16-bit indices, GLES 2).
+            const int band = std::max(1, 65535 / nc - 1);
+            for (int r0 = rs.first; r0 < rs.last; r0 += band) {
+                const int r1 = std::min(rs.last, r0 + band);
+                MeshPiece piece;
+                piece.tile = tile_index;
+                piece.lit = cs.lit && rs.lit;
+                piece.first_vertex = int(mesh.vertices.size());
+                piece.first_index = int(mesh.indices.size());
+                for (int r = r0; r <= r1; ++r)
+                    for (int c = cs.first; c <= cs.last; ++c) {
+                        const double u = us[size_t(c)], v = vs[size_t(r)];
+                        MeshVertex mv{};
+                        mv.u = float(u);
+                        mv.y = float(ys[size_t(r)]);
+                        mv.r = 1.f;
+                        if (pano.border == 0) {
+                            mv.tx = float(u - cs.wrap);
+                            mv.ty = float(v);
+                        } else {
+                            mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
+                            mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
+                        }
+                        if (piece.lit) {
+                            mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
+                            mv.ly = float((v * light->height - light->y0) / light->tex_height);
+                        }
+                        mesh.vertices.push_back(mv);
+                    }
+                for (int r = 0; r < r1 - r0; ++r)
+                    for (int c = 0; c + 1 < nc; ++c) {
+                        const auto a = static_cast<unsigned short>(r * nc + c);
+                        const auto b = static_cast<unsigned short>(a + nc);
+                        mesh.indices.insert(mesh.indices.end(),
+                                            {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
+                                             static_cast<unsigned short>(b + 1), b});
+                    }
+                piece.index_count = int(mesh.indices.size()) - piece.first_index;
+                mesh.pieces.push_back(piece);
+            }
+        }
+    // Caps: a fan over the same column lines as the mesh's edge row, so no crack between them.
+    for (int side = 0; side < 2; ++side) {
+        if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;
+        const float y = float(side == 0 ? range.y1 : range.y0);
+        for (size_t c = 0; c + 1 < us.size(); ++c) {
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c]), y, 1.f, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c + 1]), y, 1.f, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(0.5 * (us[c] + us[c + 1])), y, 0.f, 0, 0, 0, 0});
+        }
+    }
+    return mesh;
+}
+
+} // namespace pl

@@ -1,0 +1,60 @@
+// view_mesh.h: the view pass's geometry, planned on the CPU each frame. The part of the panorama a
+// view can see is drawn as a mesh on the unit cylinder around the eye, with the panorama's texture
+// coordinates per vertex: the rasteriser's perspective-correct interpolation then gives every
+// pixel its texel, and the fragment shader is a plain texture fetch. Why a cylinder for both
+// projections: on a flat facet of it the azimuth is exact up to the chord's third-order error, and
+// the height varies linearly, so the cylindrical projection needs no rows at all and the
+// equirectangular one only rows spaced for atan's curvature (both bounded in texels, see
+// plan_columns / plan_rows). Near a pole (beyond kCapElevationDeg) no facet can carry the
+// azimuth: caps there are drawn with the per-pixel shader (view.frag.glsl).
+//
+// The mesh is cut into pieces at every panorama seam, tile boundary and light-map boundary, so
+// each piece samples one tile with one wrap of u, and the light-map fetch runs only on pieces
+// inside the lit rectangle.
+#pragma once
+#include <vector>
+#include "geometry/projection.h"
+#include "render/camera.h"
+#include "render/texture_tiles.h"
+
+namespace pl {
+
+struct LightLayer;
+
+// Interpolation error allowed, in panorama texels (llvmpipe's bilinear weights have 8 bits, 1/256
+// of a texel, so this is two of its own steps).
+inline constexpr double kMeshMaxErrorTexels = 1.0 / 128.0;
+inline constexpr double kCapElevationDeg = 80.0;
+
+struct MeshVertex {
+    float u, y, r;   // position: azimuth as panorama u (unwrapped), height and radius on the cylinder
+    float tx, ty;    // photo texture coordinates in this piece's tile
+    float lx, ly;    // light-map texture coordinates (0 off the lit pieces)
+};
+
+struct MeshPiece {
+    int tile = 0;
+    bool lit = false;
+    int first_vertex = 0; // into ViewMesh::vertices
+    int first_index = 0;  // into ViewMesh::indices
+    int index_count = 0;
+};
+
+struct ViewMesh {
+    std::vector<MeshVertex> vertices;
+    std::vector<unsigned short> indices; // per piece, relative to its first vertex
+    std::vector<MeshPiece> pieces;
+    std::vector<MeshVertex> cap_vertices; // triangles (no indices), drawn with the per-pixel shader
+    double max_footprint = 0;             // the view's largest texels-per-pixel (mip level 2^lod)
+    int columns = 0, rows = 0;            // grid lines used (for the trace and tests)
+};
+
+// The mesh for `rays` on a width x height target. `light` (may be null) marks the lit pieces.
+ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
+                         int height, const LightLayer* light, double max_error_texels = kMeshMaxErrorTexels);
+
+// Panorama v of cylinder height y, and back (both projections).
+double mesh_v_of_y(const PanoramaFrame& frame, double y);
+double mesh_y_of_v(const PanoramaFrame& frame, double v);
+
+} // namespace pl

@@ -1,0 +1,34 @@
+// view_mesh.vert.glsl: the view mesh (render/view_mesh.h): vertices on the unit cylinder around the
+// eye, given as panorama u (azimuth) and height, projected through the camera. The texture
+// coordinates come per vertex and are interpolated perspective-correct, which on a flat facet
+// of the cylinder is the panorama's own mapping up to the mesh's error bound.
+PL_ATTRIBUTE vec3 a_pos; // x: panorama u (unwrapped), y: height, z: radius (0 at a cap's centre)
+PL_ATTRIBUTE vec2 a_tc;  // photo texture coordinates
+PL_ATTRIBUTE vec2 a_ltc; // light-map texture coordinates
+uniform vec3 u_forward;  // unit view direction
+uniform vec3 u_clip_x;   // right / |right|^2: clip x = dot(P, u_clip_x), w = dot(P, u_forward)
+uniform vec3 u_clip_y;   // up / |up|^2
+#ifdef PL_EXACT
+PL_VARYING vec3 v_ray;
+#else
+PL_VARYING vec2 v_tc;
+#ifdef PL_LIGHT
+PL_VARYING vec2 v_ltc;
+#endif
+#endif
+void main() {
+    // fract(): u and u + 1 give the same position bit for bit (a whole turn closes exactly).
+    float phi = (fract(a_pos.x) - 0.5) * 6.28318530717959;
+    vec3 p = vec3(a_pos.z * sin(phi), a_pos.y, -a_pos.z * cos(phi));
+    float w = dot(p, u_forward);
+#ifdef PL_EXACT
+    v_ray = p;
+#else
+    v_tc = a_tc;
+#ifdef PL_LIGHT
+    v_ltc = a_ltc;
+#endif
+#endif
+    // Near plane at w = 0.01 (z >= -w): the mesh is 1 or more away, so only what is behind goes.
+    gl_Position = vec4(dot(p, u_clip_x), dot(p, u_clip_y), w - 0.02, w);
+}
