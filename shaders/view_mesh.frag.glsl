@@ -1,18 +1,22 @@
-// view_mesh.frag.glsl: the view mesh's pixels (render/view_mesh.h): one plain texture fetch, and on
-// the pieces inside the light map's lit rectangle only, the light map composited over the photo.
-PL_VARYING vec2 v_tc;
+// view_mesh.frag.glsl: the view mesh's pixels (render/view_mesh.h): one texture fetch, its row
+// corrected by two multiply-adds, and on the pieces inside the light map's lit rectangle only,
+// the light map composited over the photo.
+PL_VARYING vec4 v_tc;
+PL_VARYING vec4 v_p;
 uniform sampler2D u_photo;
 #ifdef PL_LIGHT
-PL_VARYING vec2 v_ltc;
+PL_VARYING vec4 v_ltc;
 uniform sampler2D u_light;
 uniform float u_light_gain;
 uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
 #endif
 void main() {
-    vec4 colour = PL_TEX(u_photo, v_tc);
+    // (y^2 - its linear interpolation): the parabola between rows; 1/rho - 1: the chord's sag.
+    vec2 k = vec2(v_p.y * v_p.y - v_p.w, inversesqrt(dot(v_p.xz, v_p.xz)) - 1.0);
+    vec4 colour = PL_TEX(u_photo, vec2(v_tc.x, v_tc.y + dot(v_tc.zw, k)));
 #ifdef PL_LIGHT
     // The light map is grey (one channel where the GPU renders to R8).
-    float light = PL_TEX(u_light, v_ltc).r;
+    float light = PL_TEX(u_light, vec2(v_ltc.x, v_ltc.y + dot(v_ltc.zw, k))).r;
 #ifdef PL_LIGHT_ALPHA
     colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_gain, 0.0, 1.0));
 #else

@@ -1,19 +1,21 @@
 // view_mesh.vert.glsl: the view mesh (render/view_mesh.h): vertices on the unit cylinder around the
 // eye, given as panorama u (azimuth) and height, projected through the camera. The texture
 // coordinates come per vertex and are interpolated perspective-correct, which on a flat facet
-// of the cylinder is the panorama's own mapping up to the mesh's error bound.
+// of the cylinder is the panorama's own mapping up to the chord's third-order azimuth error; the
+// height's two small terms are corrected per pixel (view_mesh.frag.glsl).
 PL_ATTRIBUTE vec3 a_pos; // x: panorama u (unwrapped), y: height, z: radius (0 at a cap's centre)
-PL_ATTRIBUTE vec2 a_tc;  // photo texture coordinates
-PL_ATTRIBUTE vec2 a_ltc; // light-map texture coordinates
+PL_ATTRIBUTE vec4 a_tc;  // photo texture coordinates, and t's corrections (MeshVertex)
+PL_ATTRIBUTE vec4 a_ltc; // light-map texture coordinates, and t's corrections
 uniform vec3 u_forward;  // unit view direction
 uniform vec3 u_clip_x;   // right / |right|^2: clip x = dot(P, u_clip_x), w = dot(P, u_forward)
 uniform vec3 u_clip_y;   // up / |up|^2
 #ifdef PL_EXACT
 PL_VARYING vec3 v_ray;
 #else
-PL_VARYING vec2 v_tc;
+PL_VARYING vec4 v_tc;    // tx, ty, tq, tr
+PL_VARYING vec4 v_p;     // the point on the facet, and its y^2 interpolated linearly
 #ifdef PL_LIGHT
-PL_VARYING vec2 v_ltc;
+PL_VARYING vec4 v_ltc;
 #endif
 #endif
 void main() {
@@ -25,6 +27,7 @@ void main() {
     v_ray = p;
 #else
     v_tc = a_tc;
+    v_p = vec4(p, p.y * p.y);
 #ifdef PL_LIGHT
     v_ltc = a_ltc;
 #endif

@@ -2,12 +2,15 @@
 #include "app/frame_renderer.h"
 #include <GLES2/gl2.h>
 #include <chrono>
+#include "app/log.h"
 #include "render/renderer.h"
 
 namespace pl {
 
 struct FrameRenderer {
     PanoramaRenderer renderer;
+    std::string light_error;      // the last failure, logged once until it changes or clears
+    int64_t light_errors = 0;     // failed light-map updates so far (the trace's lightmap_errors)
 };
 
 void FrameRendererDeleter::operator()(FrameRenderer* r) const { delete r; }
@@ -23,10 +26,20 @@ FrameRendererPtr frame_renderer_create(const Scene& scene, Method method, std::s
 double frame_renderer_set_light(FrameRenderer* r, const Light& light) {
     const auto t0 = std::chrono::steady_clock::now();
     std::string error;
-    r->renderer.set_light(light, &error); // a failed light map keeps the last good one
+    if (r->renderer.set_light(light, &error)) {
+        r->light_error.clear();
+    } else {
+        // The last good light map stays on screen; the error is logged once per change of it
+        // (not every frame of a moving sun) and counted for the trace.
+        ++r->light_errors;
+        if (error != r->light_error) PL_ERROR("light map: %s (the last good light map stays)", error.c_str());
+        r->light_error = error;
+    }
     const auto t1 = std::chrono::steady_clock::now();
     return std::chrono::duration<double, std::micro>(t1 - t0).count();
 }
+
+int64_t frame_renderer_lightmap_errors(const FrameRenderer* r) { return r->light_errors; }
 
 bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double yaw_deg, double pitch_deg,
                          double fov_deg, std::string* error) {

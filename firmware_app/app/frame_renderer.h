@@ -2,6 +2,7 @@
 // (panorama textures, light-map pass, view pass) and the geometry's compute_highlight, so the
 // loop knows neither GL nor geometry details.
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include "scene/scene.h"
@@ -16,8 +17,11 @@ using FrameRendererPtr = std::unique_ptr<FrameRenderer, FrameRendererDeleter>;
 
 // Needs a current GLES context. Loads the scene's panorama (tiles it if needed).
 FrameRendererPtr frame_renderer_create(const Scene& scene, Method method, std::string* error);
-// Recomputes the highlight and redraws the light map. Returns the CPU microseconds spent.
+// Recomputes the highlight and redraws the light map. Returns the CPU microseconds spent. On a
+// failure the last good light map stays; the error is logged once per change of it and counted.
 double frame_renderer_set_light(FrameRenderer* r, const Light& light);
+// Failed light-map updates since creation (the trace's lightmap_errors).
+int64_t frame_renderer_lightmap_errors(const FrameRenderer* r);
 // Draws the view into framebuffer `fbo` of size w x h.
 bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double yaw_deg,
                          double pitch_deg, double fov_deg, std::string* error);

@@ -495,6 +495,7 @@ int run_player(const RunOptions& o) {
         }
         rec.rss_kb = rss_kb;
         rec.gl_live_objects = gl_probe;
+        rec.lightmap_errors = frame_renderer_lightmap_errors(renderer.get());
         trace_write(&trace, rec);
 
         ++frame;

@@ -44,8 +44,9 @@ std::string trace_line(const TraceRecord& r) {
     s += ",";
     put_number(&s, "view_yaw_deg", r.view_yaw_deg, 3);
     s += r.input_connected ? ",\"input_connected\":true" : ",\"input_connected\":false";
-    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld}", static_cast<long long>(r.rss_kb),
-             static_cast<long long>(r.gl_live_objects));
+    snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld,\"lightmap_errors\":%lld}",
+             static_cast<long long>(r.rss_kb), static_cast<long long>(r.gl_live_objects),
+             static_cast<long long>(r.lightmap_errors));
     s += buf;
     return s;
 }

@@ -24,6 +24,7 @@ struct TraceRecord {
     bool input_connected = true;
     int64_t rss_kb = 0;             // resident memory (sampled every 30 frames)
     int64_t gl_live_objects = 0;    // live GL objects (sampled every 30 frames): flat unless they leak
+    int64_t lightmap_errors = 0;    // failed light-map updates so far (the last good map stays)
 };
 
 struct TraceWriter {

@@ -37,6 +37,7 @@ struct HighlightPiece {
 struct TessOptions {
     int level = 0;            // > 0: fixed subdivision level; 0: adaptive by max_error_px
     double max_error_px = 0.2; // see docs/geometry.md: 0.2 px keeps IoU >= 0.995 on compact patches
+    bool operator==(const TessOptions&) const = default;
 };
 
 struct Highlight {

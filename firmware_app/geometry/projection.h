@@ -17,6 +17,7 @@ struct PanoramaFrame {
     Projection projection = Projection::cylindrical;
     double top = 1.5;     // cylindrical only: t at the image's top edge
     double bottom = -1.5; // cylindrical only: t at the image's bottom edge
+    bool operator==(const PanoramaFrame&) const = default;
 };
 
 // Azimuth phi = atan2(x, -z) in radians, in [-pi, pi].

@@ -1,6 +1,6 @@
 // lightmap_pass.cpp: the light map pass (see lightmap_pass.h and docs/rendering.md).
 #include "render/lightmap_pass.h"
-#include <GLES2/gl2.h>
+#include <GLES3/gl3.h>
 #include <algorithm>
 #include <cmath>
 #include "app/log.h"
@@ -11,23 +11,6 @@ namespace {
 constexpr int kLightBorder = 1; // bilinear across the seam needs one wrapped column per side
 constexpr double kSunHalfAngleDeg = 0.265;
 
-bool same_light(const Light& a, const Light& b) {
-    return a.type == b.type && a.azimuth_deg == b.azimuth_deg && a.elevation_deg == b.elevation_deg &&
-           a.position == b.position;
-}
-bool same_geometry(const Scene& a, const Scene& b) {
-    if (a.room.min != b.room.min || a.room.max != b.room.max || a.windows.size() != b.windows.size()) return false;
-    if (a.panorama.frame.projection != b.panorama.frame.projection || a.panorama.frame.top != b.panorama.frame.top ||
-        a.panorama.frame.bottom != b.panorama.frame.bottom)
-        return false;
-    for (size_t i = 0; i < a.windows.size(); ++i)
-        if (a.windows[i].corners != b.windows[i].corners || a.windows[i].face != b.windows[i].face) return false;
-    return true;
-}
-bool same_options(const LightmapOptions& a, const LightmapOptions& b) {
-    return a.method == b.method && a.mask == b.mask && a.sun_disc == b.sun_disc && a.window_alpha == b.window_alpha &&
-           a.tess.level == b.tess.level && a.tess.max_error_px == b.tess.max_error_px;
-}
 void set_frame_uniform(int loc, const PanoramaFrame& f) {
     glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom), 0.f);
 }
@@ -107,17 +90,21 @@ void LightmapPass::make_window_textures(WindowAlpha kind) {
     alpha_kind_ = kind;
 }
 
-bool LightmapPass::ensure_target(int width, int height, std::string* error) {
-    const int tex_w = width + 2 * kLightBorder;
-    if (width <= 0 || height <= 0 || tex_w > caps_.max_texture_size || height > caps_.max_texture_size) {
+bool LightmapPass::ensure_capacity(int width, int height, std::string* error) {
+    if (width > caps_.max_texture_size || height > caps_.max_texture_size) {
         *error = "light map " + std::to_string(width) + "x" + std::to_string(height) +
                  " is outside this GPU's texture limit of " + std::to_string(caps_.max_texture_size);
         return false;
     }
-    if (layer_.texture && layer_.width == width && layer_.height == height) return true;
+    if (layer_.texture && width <= layer_.tex_width && height <= layer_.tex_height) return true;
+    // Grows only (in steps of 64, up to the whole map): a moving patch does not reallocate.
+    const int w = std::min(std::max((width + 63) / 64 * 64, layer_.tex_width), caps_.max_texture_size);
+    const int h = std::min(std::max((height + 63) / 64 * 64, layer_.tex_height), caps_.max_texture_size);
     if (!layer_.texture) glGenTextures(1, &layer_.texture);
     glBindTexture(GL_TEXTURE_2D, layer_.texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tex_w, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    // One channel where it can be rendered to (GLES 3's R8): the composite reads only red.
+    if (caps_.gles_major >= 3) glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -127,63 +114,133 @@ bool LightmapPass::ensure_target(int width, int height, std::string* error) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_.texture, 0);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glClearColor(0.f, 0.f, 0.f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT); // a new texture's contents are undefined
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         *error = "light map framebuffer incomplete";
         return false;
     }
-    layer_.width = width;
-    layer_.height = height;
-    layer_.x0 = -kLightBorder;
-    layer_.y0 = 0;
-    layer_.tex_width = tex_w;
-    layer_.tex_height = height;
-    layer_.lit_x0 = 0;
-    layer_.lit_x1 = width;
-    layer_.lit_y0 = 0;
-    layer_.lit_y1 = height;
-    valid_ = false;
+    layer_.tex_width = w;
+    layer_.tex_height = h;
+    used_w_ = used_h_ = 0;
     return true;
+}
+
+void highlight_bounds(const Highlight& h, int width, int height, LightLayer* out) {
+    std::vector<char> marked(size_t(width), 0);
+    double ymin = 1e300, ymax = -1e300;
+    bool any = false;
+    for (const HighlightPiece& piece : h.pieces)
+        for (const PanoQuad& q : piece.quads) {
+            double a = 1e300, b = -1e300;
+            for (const QuadVertex& v : q.v) {
+                a = std::min(a, v.px.x);
+                b = std::max(b, v.px.x);
+                ymin = std::min(ymin, v.px.y);
+                ymax = std::max(ymax, v.px.y);
+            }
+            any = true;
+            const long long c0 = (long long)std::floor(a) - 2, c1 = (long long)std::ceil(b) + 2;
+            for (long long c = c0; c <= c1 && c - c0 < width; ++c) marked[size_t(((c % width) + width) % width)] = 1;
+        }
+    out->lit_x0 = out->lit_x1 = out->lit_y0 = out->lit_y1 = 0;
+    if (!any) return;
+    // The longest unmarked run, round the circle.
+    int best_len = 0, best_end = 0, run = 0;
+    for (int i = 0; i < 2 * width; ++i) {
+        if (marked[size_t(i % width)]) run = 0;
+        else if (++run > best_len && run <= width) {
+            best_len = run;
+            best_end = i % width; // last unmarked column of the run
+        }
+    }
+    if (best_len == 0) {
+        out->lit_x0 = 0;
+        out->lit_x1 = width;
+    } else {
+        out->lit_x0 = (best_end + 1) % width;
+        out->lit_x1 = out->lit_x0 + width - best_len;
+    }
+    out->lit_y0 = std::max(0, int(std::floor(ymin)) - 2);
+    out->lit_y1 = std::min(height, int(std::ceil(ymax)) + 2);
+    if (out->lit_y1 <= out->lit_y0) out->lit_x1 = out->lit_x0; // nothing inside the image
 }
 
 bool LightmapPass::update(const Scene& scene, const Light& light, const LightmapOptions& options, int width,
                           int height, bool* redrawn, std::string* error) {
     if (redrawn) *redrawn = false;
-    if (!ensure_target(width, height, error)) return false;
-    if (valid_ && same_light(light, drawn_light_) && same_options(options, drawn_options_) &&
-        same_geometry(scene, drawn_scene_))
-        return true;
+    if (width <= 0 || height <= 0 || width + 2 * kLightBorder > caps_.max_texture_size ||
+        height > caps_.max_texture_size) {
+        *error = "light map " + std::to_string(width) + "x" + std::to_string(height) +
+                 " is outside this GPU's texture limit of " + std::to_string(caps_.max_texture_size);
+        return false;
+    }
+    Inputs in{scene.room, scene.windows, scene.panorama.frame, light, options, width, height};
+    if (valid_ && in == drawn_) return true;
     if (options.window_alpha != alpha_kind_) make_window_textures(options.window_alpha);
+    LightLayer next = layer_;
+    next.width = width;
+    next.height = height;
+    Highlight h;
+    if (options.method == Method::exact) {
+        next.lit_x0 = 0;
+        next.lit_x1 = width;
+        next.lit_y0 = 0;
+        next.lit_y1 = height;
+    } else {
+        h = compute_highlight(scene, light, options.method, width, height, options.tess);
+        highlight_bounds(h, width, height, &next);
+    }
+    // A whole turn has one wrapped column on each side (bilinear across the seam); a part, one
+    // zero texel on each side of its margin.
+    next.x0 = next.full_width() ? -kLightBorder : next.lit_x0 - 1;
+    next.y0 = std::max(next.lit_y0 - 1, 0);
+    const int used_w = next.empty() ? 0 : next.lit_x1 - next.x0 + 1;
+    const int used_h = next.empty() ? 0 : std::min(next.lit_y1 - next.y0 + 1, height);
+    if (!ensure_capacity(std::max(used_w, 1), std::max(used_h, 1), error)) return false;
+    next.texture = layer_.texture;
+    next.tex_width = layer_.tex_width;
+    next.tex_height = layer_.tex_height;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glViewport(0, 0, width + 2 * kLightBorder, height);
+    glViewport(0, 0, layer_.tex_width, layer_.tex_height);
+    glEnable(GL_SCISSOR_TEST);
+    // Clear what the last map and this one use, nothing more.
+    glScissor(0, 0, std::max(used_w, used_w_), std::max(used_h, used_h_));
     glClearColor(0.f, 0.f, 0.f, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
+    glScissor(0, 0, used_w, used_h);
+    layer_ = next;
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE); // windows add up; mask values clamp at 1 (a union)
-    const bool ok = options.method == Method::exact ? draw_exact(scene, light, options, error)
-                                                    : draw_quads(scene, light, options, error);
+    bool ok = true;
+    if (options.method == Method::exact) ok = draw_exact(scene, light, options, error);
+    else if (!next.empty()) ok = draw_quads(h, options);
+    quads_drawn_ = h.quad_count();
     glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (!ok) return false;
+    used_w_ = used_w;
+    used_h_ = used_h;
+    if (!ok) {
+        valid_ = false;
+        return false;
+    }
     if (std::string e = gl_error_message("light map pass"); !e.empty()) {
         *error = e;
+        valid_ = false;
         return false;
     }
     valid_ = true;
     mask_ = options.mask;
-    drawn_scene_ = scene;
-    drawn_light_ = light;
-    drawn_options_ = options;
+    drawn_ = std::move(in);
     ++redraw_count_;
     if (redrawn) *redrawn = true;
     return true;
 }
 
-bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const LightmapOptions& options,
-                              std::string* error) {
-    (void)error;
-    const Highlight h = compute_highlight(scene, light, options.method, layer_.width, layer_.height, options.tess);
+bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options) {
     std::vector<float> v; // per vertex: px.x, px.y, window u, window v, irradiance
     for (const HighlightPiece& piece : h.pieces)
         for (const PanoQuad& q : piece.quads)
@@ -192,7 +249,6 @@ bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const Ligh
                 v.insert(v.end(), {float(c.px.x), float(c.px.y), float(c.window_uv.x), float(c.window_uv.y),
                                    float(c.irradiance)});
             }
-    quads_drawn_ = h.quad_count();
     if (v.empty()) return true;
     const GlProgram& prog = options.mask ? quads_mask_ : quads_;
     glUseProgram(prog.id());
@@ -210,8 +266,10 @@ bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const Ligh
     glActiveTexture(GL_TEXTURE0);
     glUniform1i(prog.uniform("u_diffuse"), 0);
     glUniform1i(prog.uniform("u_alpha"), 1);
-    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(kLightBorder), float(layer_.height));
-    // Quads near the seam are drawn again one width left and right to fill the border columns.
+    glUniform4f(prog.uniform("u_map"), float(layer_.x0), float(layer_.y0), float(layer_.tex_width),
+                float(layer_.tex_height));
+    // Quads near the seam are drawn again one width left and right: the lit rectangle may run
+    // past the seam, and a whole turn has wrapped border columns.
     for (float shift : {-float(layer_.width), 0.f, float(layer_.width)}) {
         glUniform1f(prog.uniform("u_shift"), shift);
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(v.size() / 5));
@@ -224,7 +282,6 @@ bool LightmapPass::draw_quads(const Scene& scene, const Light& light, const Ligh
 bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options,
                               std::string* error) {
     const std::vector<Beam> beams = light_beams(scene, light);
-    quads_drawn_ = 0;
     const GlProgram& prog = options.mask ? exact_mask_ : exact_;
     glUseProgram(prog.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -232,6 +289,7 @@ bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const Ligh
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     set_frame_uniform(prog.uniform("u_frame"), scene.panorama.frame);
     glUniform3f(prog.uniform("u_target"), float(layer_.width), float(kLightBorder), float(layer_.height));
+    glViewport(0, 0, layer_.width + 2 * kLightBorder, layer_.height);
     const glm::vec3 rmin(scene.room.min), rmax(scene.room.max);
     glUniform3f(prog.uniform("u_room_min"), rmin.x, rmin.y, rmin.z);
     glUniform3f(prog.uniform("u_room_max"), rmax.x, rmax.y, rmax.z);
@@ -278,27 +336,37 @@ bool LightmapPass::read_back(std::vector<unsigned char>* out, int* channels, std
         *error = "light map not drawn yet";
         return false;
     }
-    const int tw = layer_.width + 2 * kLightBorder;
-    std::vector<unsigned char> rgba(size_t(tw) * size_t(layer_.height) * 4);
+    *channels = mask_ ? 1 : 3;
+    out->assign(size_t(layer_.width) * size_t(layer_.height) * size_t(*channels), 0);
+    if (layer_.empty()) return true;
+    const int tw = used_w_, th = used_h_;
+    std::vector<unsigned char> rgba(size_t(tw) * size_t(th) * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, tw, layer_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadPixels(0, 0, tw, th, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (std::string e = gl_error_message("light map readback"); !e.empty()) {
         *error = e;
         return false;
     }
-    *channels = mask_ ? 1 : 3;
-    out->assign(size_t(layer_.width) * size_t(layer_.height) * size_t(*channels), 0);
-    // FBO row r is panorama row r (see lightmap_quads.vert.glsl): no flip.
-    for (int y = 0; y < layer_.height; ++y)
-        for (int x = 0; x < layer_.width; ++x) {
-            const unsigned char* p = &rgba[(size_t(y) * tw + size_t(x + kLightBorder)) * 4];
-            unsigned char* o = &(*out)[(size_t(y) * layer_.width + size_t(x)) * size_t(*channels)];
-            if (mask_) o[0] = p[0] >= 128 ? 255 : 0;
-            else for (int k = 0; k < 3; ++k) o[k] = p[k];
+    // FBO row r is light-map row y0 + r (see lightmap_quads.vert.glsl): no flip. Columns of the
+    // lit range, unwrapped, go back to their place round the circle.
+    const int lit_w = std::min(layer_.lit_x1 - layer_.lit_x0, layer_.width);
+    for (int y = layer_.lit_y0; y < layer_.lit_y1; ++y)
+        for (int i = 0; i < lit_w; ++i) {
+            const int lx = layer_.lit_x0 + i;
+            const int tx = lx - layer_.x0, ty = y - layer_.y0;
+            if (tx < 0 || tx >= tw || ty < 0 || ty >= th) continue;
+            const unsigned char r = rgba[(size_t(ty) * tw + size_t(tx)) * 4];
+            unsigned char* o = &(*out)[(size_t(y) * layer_.width + size_t(lx % layer_.width)) * size_t(*channels)];
+            if (mask_) o[0] = r >= 128 ? 255 : 0;
+            else o[0] = o[1] = o[2] = r;
         }
     return true;
+}
+
+size_t LightmapPass::texture_bytes() const {
+    return size_t(layer_.tex_width) * size_t(layer_.tex_height) * (caps_.gles_major >= 3 ? 1 : 4);
 }
 
 } // namespace pl

@@ -3,6 +3,9 @@
 // options change, and never otherwise. Methods: paper / quads draw compute_highlight()'s quads
 // (irradiance per vertex x diffuse light texture x window alpha); exact tests every texel
 // against light_beams() in the fragment shader. Mask mode: 1 where a texel centre is lit.
+// The texture holds only the lit rectangle (quads' bounds and a zero margin; exact: the whole map)
+// in one channel where the GPU renders to R8 (GLES 3), and each redraw clears only the rectangle
+// the last and the new map used.
 #pragma once
 #include <string>
 #include <vector>
@@ -21,6 +24,7 @@ struct LightmapOptions {
     bool sun_disc = false;   // exact + sun: soften edges by the sun's 0.53 degree disc
     WindowAlpha window_alpha = WindowAlpha::none;
     TessOptions tess;
+    bool operator==(const LightmapOptions&) const = default;
 };
 
 class LightmapPass {
@@ -37,12 +41,26 @@ public:
     const LightLayer& layer() const { return layer_; }
     int redraw_count() const { return redraw_count_; }
     int quads_drawn() const { return quads_drawn_; }
-    // The map without its border, row 0 at the top: mask mode 1 byte per texel (0/255), else RGB.
+    // The whole map (the lit rectangle put in place, zero elsewhere), row 0 at the top: mask
+    // mode 1 byte per texel (0/255), else RGB (grey).
     bool read_back(std::vector<unsigned char>* out, int* channels, std::string* error) const;
+    // Bytes of the light-map texture (its allocation).
+    size_t texture_bytes() const;
+
+    // What a map is drawn from: a redraw happens when any of it differs.
+    struct Inputs {
+        Room room;
+        std::vector<Window> windows;
+        PanoramaFrame frame;
+        Light light;
+        LightmapOptions options;
+        int width = 0, height = 0;
+        bool operator==(const Inputs&) const = default;
+    };
 
 private:
-    bool ensure_target(int width, int height, std::string* error);
-    bool draw_quads(const Scene& scene, const Light& light, const LightmapOptions& options, std::string* error);
+    bool ensure_capacity(int width, int height, std::string* error);
+    bool draw_quads(const Highlight& h, const LightmapOptions& options);
     bool draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options, std::string* error);
     void make_window_textures(WindowAlpha alpha);
 
@@ -52,14 +70,17 @@ private:
     unsigned fbo_ = 0, vbo_ = 0, quad_vbo_ = 0, diffuse_ = 0, alpha_ = 0;
     WindowAlpha alpha_kind_ = WindowAlpha::none;
     LightLayer layer_;
+    int used_w_ = 0, used_h_ = 0; // texels of the texture the current map uses, from (0, 0)
     bool mask_ = false;
     int redraw_count_ = 0;
     int quads_drawn_ = 0;
-    // What the current map was drawn from.
     bool valid_ = false;
-    Scene drawn_scene_;
-    Light drawn_light_;
-    LightmapOptions drawn_options_;
+    Inputs drawn_;
 };
+
+// The lit rectangle of a highlight on a width x height light map (LightLayer's lit_* and origin):
+// the quads' columns marked round the circle with a 2-texel margin, the longest unmarked run left
+// out. Nothing lit: an empty rectangle. Exposed for the tests.
+void highlight_bounds(const Highlight& h, int width, int height, LightLayer* out);
 
 } // namespace pl

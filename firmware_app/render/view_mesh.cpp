@@ -95,36 +95,32 @@ ViewRange view_range(const PanoramaTexture& pano, const PanoramaFrame& frame, co
     return v;
 }
 
-// Columns every 2 pi / N: a facet's chord sits inside the cylinder by 1 - cos(pi / N), which moves
-// the height seen through it, and so v, by y (1 / cos - 1) ~ y (pi / N)^2 / 2.
-int column_count(const PanoramaTexture& pano, const PanoramaFrame& frame, const ViewRange& r, double eps) {
-    double texels_per_y; // |dv/dy| * H at the worst height
-    if (frame.projection == Projection::cylindrical) {
-        texels_per_y = std::max(std::abs(r.y0), std::abs(r.y1)) * pano.height / std::abs(frame.top - frame.bottom);
-    } else {
-        texels_per_y = 0.5 * pano.height / kPi; // y / (1 + y^2) <= 1/2, elevation in texels
-    }
-    const double half = std::sqrt(2.0 * eps / std::max(texels_per_y, 1e-9)); // pi / N
-    int n = 64;
-    while (n < 16384 && kPi / n > half) n *= 2;
+// Columns every 2 pi / N: on a facet the azimuth is off by at most 1.52e-5 (64 / N)^3 rad (the
+// chord's third-order error); the height's error is corrected per pixel (MeshVertex).
+int column_count(const PanoramaTexture& pano, double eps) {
+    int n = 32;
+    while (n < 4096 && 1.52e-5 * std::pow(64.0 / n, 3) * pano.width / (2 * kPi) > eps) n *= 2;
     return n;
 }
 
-// Rows: none needed for cylindrical (v is linear in y). Equirectangular: v = atan(y) is
-// interpolated linearly in y between rows, off by dtheta^2 tan(theta) / 4 radians at most.
-std::vector<double> row_grid(const PanoramaTexture& pano, const PanoramaFrame& frame, const ViewRange& r, double eps) {
+// Rows: cylindrical v is linear in y, so rows only where cut. Equirectangular: rows about as far
+// apart as the columns; between them v = atan(y) is a parabola (corrected per pixel) plus a cubic
+// remainder, kept under eps.
+std::vector<double> row_grid(const PanoramaTexture& pano, const PanoramaFrame& frame, const ViewRange& r, int n,
+                             double eps) {
     std::vector<double> ys{r.y0};
     if (frame.projection == Projection::equirectangular) {
         const double texels_per_rad = pano.height / kPi;
-        const double max_step = 4.0 * kPi / 180.0;
+        const double max_step = 2 * kPi / n;
         double th = std::atan(r.y0);
         const double th1 = std::atan(r.y1);
         while (th < th1) {
-            // The step's worst tangent is at its end farther from the horizon.
+            // In elevation the cubic remainder is about dtheta^3 (1 + 3 tan^2) / 36; the step's
+            // worst tangent is at its end farther from the horizon.
             double step = max_step;
             for (int it = 0; it < 3; ++it) {
-                const double t = std::max(std::abs(th), std::abs(th + step));
-                step = std::min(max_step, std::sqrt(4.0 * eps / (texels_per_rad * std::max(std::tan(t), 1e-6))));
+                const double t = std::tan(std::max(std::abs(th), std::abs(th + step)));
+                step = std::min(max_step, std::cbrt(36.0 * eps / (texels_per_rad * (1.0 + 3.0 * t * t))));
             }
             th += step;
             if (th < th1) ys.push_back(std::tan(th));
@@ -132,6 +128,18 @@ std::vector<double> row_grid(const PanoramaTexture& pano, const PanoramaFrame& f
     }
     ys.push_back(r.y1);
     return ys;
+}
+
+// v's derivatives in y at height y (v as a function of the seen height t = y / rho).
+void v_derivatives(const PanoramaFrame& frame, double y, double* d1, double* d2) {
+    if (frame.projection == Projection::cylindrical) {
+        *d1 = -1.0 / (frame.top - frame.bottom);
+        *d2 = 0.0;
+        return;
+    }
+    const double q = 1.0 + y * y;
+    *d1 = -1.0 / (kPi * q);
+    *d2 = 2.0 * y / (kPi * q * q);
 }
 
 void add_sorted(std::vector<double>* v, double x, double lo, double hi) {
@@ -224,7 +232,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     ViewMesh mesh;
     const ViewRange range = view_range(pano, frame, rays, width, height);
     mesh.max_footprint = range.max_footprint;
-    const int n = column_count(pano, frame, range, eps);
+    const int n = column_count(pano, eps);
     // Column lines: the grid, the view's ends and every cut (seam, tile and light-map edges).
     std::vector<double> us{range.u0, range.u1}, cuts;
     for (int k = int(std::ceil(range.u0 * n)); k <= int(std::floor(range.u1 * n)); ++k) us.push_back(double(k) / n);
@@ -246,7 +254,9 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     std::vector<char> ucut(us.size(), 0);
     for (size_t i = 0; i < us.size(); ++i) ucut[i] = std::binary_search(cuts.begin(), cuts.end(), us[i]) ? 1 : 0;
 
-    std::vector<double> ys = row_grid(pano, frame, range, eps), ycuts;
+    // Rows to an eighth of the bound: measured, the golden equirectangular views need it (their
+    // largest difference is 2/255 at eps, 1/255 at eps / 8, as with the per-pixel shader).
+    std::vector<double> ys = row_grid(pano, frame, range, n, eps / 8), ycuts;
     for (int r = 1; r < pano.rows; ++r)
         add_sorted(&ycuts, mesh_y_of_v(frame, double(pano.tiles[size_t(r * pano.columns)].core.y0) / pano.height),
                    range.y0, range.y1);
@@ -282,11 +292,14 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
                 piece.first_index = int(mesh.indices.size());
                 for (int r = r0; r <= r1; ++r)
                     for (int c = cs.first; c <= cs.last; ++c) {
-                        const double u = us[size_t(c)], v = vs[size_t(r)];
+                        const double u = us[size_t(c)], v = vs[size_t(r)], y = ys[size_t(r)];
+                        double d1 = 0, d2 = 0;
+                        v_derivatives(frame, y, &d1, &d2);
                         MeshVertex mv{};
                         mv.u = float(u);
-                        mv.y = float(ys[size_t(r)]);
+                        mv.y = float(y);
                         mv.r = 1.f;
+                        const double ts = pano.border == 0 ? 1.0 : double(pano.height) / tile.tex_height;
                         if (pano.border == 0) {
                             mv.tx = float(u - cs.wrap);
                             mv.ty = float(v);
@@ -294,9 +307,14 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
                             mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
                             mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
                         }
+                        mv.tq = float(ts * d2 / 2);
+                        mv.tr = float(ts * d1 * y);
                         if (piece.lit) {
+                            const double ls = double(light->height) / light->tex_height;
                             mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
                             mv.ly = float((v * light->height - light->y0) / light->tex_height);
+                            mv.lq = float(ls * d2 / 2);
+                            mv.lr = float(ls * d1 * y);
                         }
                         mesh.vertices.push_back(mv);
                     }
@@ -317,9 +335,9 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
         if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;
         const float y = float(side == 0 ? range.y1 : range.y0);
         for (size_t c = 0; c + 1 < us.size(); ++c) {
-            mesh.cap_vertices.push_back(MeshVertex{float(us[c]), y, 1.f, 0, 0, 0, 0});
-            mesh.cap_vertices.push_back(MeshVertex{float(us[c + 1]), y, 1.f, 0, 0, 0, 0});
-            mesh.cap_vertices.push_back(MeshVertex{float(0.5 * (us[c] + us[c + 1])), y, 0.f, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c + 1]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(0.5 * (us[c] + us[c + 1])), y, 0.f, 0, 0, 0, 0, 0, 0, 0, 0});
         }
     }
     return mesh;

@@ -21,15 +21,21 @@ namespace pl {
 
 struct LightLayer;
 
-// Interpolation error allowed, in panorama texels (llvmpipe's bilinear weights have 8 bits, 1/256
-// of a texel, so this is two of its own steps).
-inline constexpr double kMeshMaxErrorTexels = 1.0 / 128.0;
+// Azimuth error allowed across a facet, in panorama texels (llvmpipe's bilinear weights have 8
+// bits, 1/256 of a texel). The chord's azimuth error is third order (1.5e-5 rad at 64 columns a
+// turn), so a 4096-wide panorama needs only 64 columns: wide facets, which llvmpipe rasterises
+// with few partly covered 4x4 blocks (each of those is shaded once per triangle touching it).
+inline constexpr double kMeshMaxErrorTexels = 1.0 / 64.0;
 inline constexpr double kCapElevationDeg = 80.0;
 
+// Texture t at a pixel = interpolated ty + tq (y^2 - interpolated y^2) + tr (1 / rho - 1), rho the
+// interpolated point's distance from the axis (view_mesh.frag.glsl): the first term undoes the
+// curvature of v(y) between rows (v'' / 2, exact for a parabola), the second the chord's inward
+// sag (v'(y) y, the height seen through the facet is y / rho). Both are zero on a vertex.
 struct MeshVertex {
-    float u, y, r;   // position: azimuth as panorama u (unwrapped), height and radius on the cylinder
-    float tx, ty;    // photo texture coordinates in this piece's tile
-    float lx, ly;    // light-map texture coordinates (0 off the lit pieces)
+    float u, y, r;          // position: azimuth as panorama u (unwrapped), height and radius on the cylinder
+    float tx, ty, tq, tr;   // photo texture coordinates in this piece's tile, and t's corrections
+    float lx, ly, lq, lr;   // light-map texture coordinates and corrections (0 off the lit pieces)
 };
 
 struct MeshPiece {

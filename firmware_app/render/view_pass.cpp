@@ -150,8 +150,8 @@ void mesh_attributes(size_t first_vertex) {
     const GLsizei stride = sizeof(MeshVertex);
     const char* base = reinterpret_cast<const char*>(first_vertex * sizeof(MeshVertex));
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, base);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, tx));
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, lx));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, tx));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, lx));
 }
 
 std::string light_defines(const LightLayer* light, const CompositeOptions& composite) {
@@ -213,7 +213,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
                     std::string* error) {
     const LightLayer* light = light_in && !light_in->empty() && light_in->texture ? light_in : nullptr;
     const CameraRays rays = camera_rays(camera, double(width) / double(height));
-    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light, getenv("PL_MESH_EPS") ? atof(getenv("PL_MESH_EPS")) : kMeshMaxErrorTexels);
     const GlProgram* plain = program("");
     const GlProgram* lit = light ? program(light_defines(light, composite)) : nullptr;
     if (!plain || (light && !lit)) {

@@ -15,12 +15,14 @@ const char* face_name(Face face);
 struct Room {
     glm::dvec3 min{-2.0, -1.5, -2.0};
     glm::dvec3 max{2.0, 1.0, 2.0};
+    bool operator==(const Room&) const = default;
 };
 
 // A convex planar polygon lying in one face of the room, corners in order.
 struct Window {
     std::vector<glm::dvec3> corners;
     Face face = Face::z_min; // derived by the loader
+    bool operator==(const Window&) const = default;
 };
 
 enum class LightType { sun, point };
@@ -30,6 +32,7 @@ struct Light {
     double azimuth_deg = 180.0;     // sun: where the sun is, seen from the eye (same azimuth as phi)
     double elevation_deg = 10.0;    // sun: above the horizon, degrees
     glm::dvec3 position{0.0, 0.8, 3.0}; // point light position
+    bool operator==(const Light&) const = default;
 };
 
 // Unit vector from the eye toward the sun: (cos el sin az, sin el, -cos el cos az).
