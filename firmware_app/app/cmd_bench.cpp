@@ -85,6 +85,19 @@ void time_rows(int frames, std::vector<Row>* rows) {
     }
 }
 
+// Resident memory now, in MB: `key` of /proc/self/status (VmRSS, RssAnon, RssFile).
+double rss_mb(const char* key = "VmRSS") {
+    std::FILE* f = std::fopen("/proc/self/status", "r");
+    if (!f) return 0;
+    char line[256];
+    double kb = 0;
+    const std::string format = std::string(key) + ": %lf kB";
+    while (std::fgets(line, sizeof line, f))
+        if (std::sscanf(line, format.c_str(), &kb) == 1) break;
+    std::fclose(f);
+    return kb / 1024.0;
+}
+
 std::string load_average() {
     std::FILE* f = std::fopen("/proc/loadavg", "r");
     char buf[128] = {0};
@@ -151,13 +164,20 @@ int run_bench(const BenchArgs& a) {
         std::fprintf(stderr, "bench: %s\n", error.c_str());
         return exit_failure;
     }
+    const double rss_display = rss_mb(), rss_display_file = rss_mb("RssFile");
     PanoramaRenderer renderer;
     Scene scene;
     std::string source;
-    if (!renderer.init(RendererOptions{}, &error) || !load_bench_panorama(a, &renderer, &scene, &source, &error)) {
+    if (!renderer.init(RendererOptions{}, &error)) {
         std::fprintf(stderr, "bench: %s\n", error.c_str());
         return exit_failure;
     }
+    const double rss_init = rss_mb();
+    if (!load_bench_panorama(a, &renderer, &scene, &source, &error)) {
+        std::fprintf(stderr, "bench: %s\n", error.c_str());
+        return exit_failure;
+    }
+    const double rss_pano = rss_mb();
     const bool lit = a.image.empty() && !a.synthetic;
     BlitPass blit;
     if (!blit.init(renderer.caps(), &error)) {
@@ -182,7 +202,7 @@ int run_bench(const BenchArgs& a) {
         int last_sun = 1; // the still-sun row shows the light the full frame drew last: no redraw
         auto sun = [&](int i) {
             Light l = scene.light;
-            l.azimuth_deg += 0.25 * double(i % 40);
+            l.azimuth_deg += 0.25 * double(i % 40) + 0.001 * double(i / 1000);
             if (!renderer.set_light(l, &draw_error)) ok = false;
         };
         std::vector<Row> rows;
@@ -196,8 +216,12 @@ int run_bench(const BenchArgs& a) {
                                 sun(last_sun);
                                 view(i);
                             }, {}, {}});
-            rows.push_back({"full frame: view turning, sun moving", [&](int i) {
+            rows.push_back({"light map only (sun moving)", [&](int i) {
                                 last_sun = i + 1;
+                                sun(last_sun);
+                            }, {}, {}});
+            rows.push_back({"full frame: view turning, sun moving", [&](int i) {
+                                last_sun = i + 1001;
                                 sun(last_sun);
                                 view(i);
                             }, {}, {}});
@@ -216,6 +240,14 @@ int run_bench(const BenchArgs& a) {
             return exit_failure;
         }
     }
+    // Where the resident memory goes (MB; the texture figures are computed from their sizes).
+    const PanoramaTexture& pt = renderer.panorama();
+    double texture = 0;
+    for (const TextureTile& t : pt.tiles) texture += double(t.tex_width) * t.tex_height * 4 / 1048576.0;
+    std::printf("memory (MB): process with EGL display %.1f (%.1f of it file-backed: libraries, LLVM); + renderer (shaders) %.1f; + panorama %.1f (texture %.1f, "
+                "mip chain %.1f; decoded pixels freed after upload); + light map texture %.2f; after the frames %.1f (anonymous %.1f)\n",
+                rss_display, rss_display_file, rss_init - rss_display, rss_pano - rss_init, texture,
+                pt.mipmapped ? texture / 3.0 : 0.0, double(renderer.lightmap().texture_bytes()) / 1048576.0, rss_mb(), rss_mb("RssAnon"));
     std::printf("loadavg at the end: %s\n", load_average().c_str());
     return exit_ok;
 }

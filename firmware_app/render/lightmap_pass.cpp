@@ -40,6 +40,9 @@ bool LightmapPass::init(const GlCaps& caps, std::string* error) {
     const std::string planes = "#define PL_MAX_PLANES " + std::to_string(max_planes_) + "\n";
     const std::vector<std::string> qa = {"a_px", "a_window_uv", "a_irradiance"};
     if (!quads_.build(caps, {"lightmap_quads.vert.glsl"}, {"lightmap_quads.frag.glsl"}, "", qa, error)) return false;
+    if (!quads_plain_.build(caps, {"lightmap_quads.vert.glsl"}, {"lightmap_quads.frag.glsl"}, "#define PL_PLAIN 1\n",
+                            qa, error))
+        return false;
     if (!quads_mask_.build(caps, {"lightmap_quads.vert.glsl"}, {"lightmap_quads.frag.glsl"}, "#define PL_MASK 1\n", qa,
                            error))
         return false;
@@ -250,7 +253,11 @@ bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options
                                    float(c.irradiance)});
             }
     if (v.empty()) return true;
-    const GlProgram& prog = options.mask ? quads_mask_ : quads_;
+    // The diffuse light texture is white (make_window_textures): without window alpha neither
+    // texture changes a texel, so the plain program skips both fetches.
+    const GlProgram& prog = options.mask                                  ? quads_mask_
+                            : options.window_alpha == WindowAlpha::none ? quads_plain_
+                                                                          : quads_;
     glUseProgram(prog.id());
     glBindBuffer(GL_ARRAY_BUFFER, quad_vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);

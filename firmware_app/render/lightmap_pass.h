@@ -65,7 +65,7 @@ private:
     void make_window_textures(WindowAlpha alpha);
 
     GlCaps caps_;
-    GlProgram quads_, quads_mask_, exact_, exact_mask_;
+    GlProgram quads_, quads_plain_, quads_mask_, exact_, exact_mask_;
     int max_planes_ = 0;
     unsigned fbo_ = 0, vbo_ = 0, quad_vbo_ = 0, diffuse_ = 0, alpha_ = 0;
     WindowAlpha alpha_kind_ = WindowAlpha::none;

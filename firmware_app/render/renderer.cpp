@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <malloc.h>
 #include <sstream>
 
 namespace pl {
@@ -22,9 +23,16 @@ bool PanoramaRenderer::load_panorama(const Image& image, const PanoramaFrame& fr
 }
 
 bool PanoramaRenderer::load_panorama_file(const std::string& path, const PanoramaFrame& frame, std::string* error) {
-    Image image;
-    if (!load_image(path, options_.image, &image, error)) return false;
-    return load_panorama(image, frame, error);
+    bool ok;
+    {
+        Image image;
+        if (!load_image(path, options_.image, &image, error)) return false;
+        ok = load_panorama(image, frame, error);
+    }
+    // The decoded pixels are in the GL texture now: hand the decoder's freed heap back to the
+    // system (glibc keeps freed chunks below the mmap threshold resident otherwise).
+    malloc_trim(0);
+    return ok;
 }
 
 bool PanoramaRenderer::load_scene(const Scene& scene, std::string* error) {

@@ -150,6 +150,30 @@ void sort_unique(std::vector<double>* v) {
     v->erase(std::unique(v->begin(), v->end(), [](double a, double b) { return b - a < 1e-12; }), v->end());
 }
 
+// An upper bound of the texels a pixel spans at cylinder height y: a pixel subtends at most the
+// centre pixel's angle `alpha`, and an angle there covers at most max(W / (2 pi cos), H dv/dtheta)
+// texels. It grows with |y|, so a row span's bound is at its end farther from the horizon.
+double footprint_bound(const PanoramaTexture& pano, const PanoramaFrame& frame, double alpha, double y) {
+    const double sec2 = 1.0 + y * y;
+    const double horizontal = pano.width / (2 * kPi) * std::sqrt(sec2);
+    const double vertical = frame.projection == Projection::cylindrical
+                                ? pano.height * sec2 / std::abs(frame.top - frame.bottom)
+                                : pano.height / kPi;
+    return alpha * std::max(horizontal, vertical);
+}
+
+// The height where the bound reaches one texel a pixel (0: everywhere above; 1e300: nowhere).
+double magnified_limit(const PanoramaTexture& pano, const PanoramaFrame& frame, double alpha) {
+    if (footprint_bound(pano, frame, alpha, 0.0) > 1.0) return 0.0;
+    double lo = 0.0, hi = 1e3;
+    if (footprint_bound(pano, frame, alpha, hi) <= 1.0) return 1e300;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (footprint_bound(pano, frame, alpha, mid) > 1.0 ? hi : lo) = mid;
+    }
+    return lo;
+}
+
 // A run of grid lines between two cuts, and what it samples.
 struct Span {
     int first = 0, last = 0; // indices into the line list (inclusive)
@@ -157,6 +181,7 @@ struct Span {
     double wrap = 0;         // u: the whole turns subtracted for the tile's texture
     bool lit = false;
     double light_wrap = 0;   // u: the whole turns subtracted for the light map
+    bool minifies = false;   // rows: the footprint bound passes one texel a pixel somewhere
 };
 
 } // namespace
@@ -202,7 +227,7 @@ std::vector<Span> column_spans(const PanoramaTexture& pano, const LightLayer* li
 }
 
 std::vector<Span> row_spans(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
-                            const std::vector<double>& ys, const std::vector<char>& is_cut) {
+                            double alpha, const std::vector<double>& ys, const std::vector<char>& is_cut) {
     std::vector<Span> spans;
     int start = 0;
     for (int i = 1; i < int(ys.size()); ++i) {
@@ -219,6 +244,8 @@ std::vector<Span> row_spans(const PanoramaTexture& pano, const PanoramaFrame& fr
             const double ly = vmid * light->height;
             s.lit = ly >= light->lit_y0 && ly < light->lit_y1;
         }
+        const double far = std::max(std::abs(ys[size_t(start)]), std::abs(ys[size_t(i)]));
+        s.minifies = footprint_bound(pano, frame, alpha, far) > 1.0 + 1e-9;
         spans.push_back(s);
         start = i;
     }
@@ -257,6 +284,13 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     // Rows to an eighth of the bound: measured, the golden equirectangular views need it (their
     // largest difference is 2/255 at eps, 1/255 at eps / 8, as with the per-pixel shader).
     std::vector<double> ys = row_grid(pano, frame, range, n, eps / 8), ycuts;
+    // Cut where the view stops magnifying, so the pieces nearer the horizon sample bilinear.
+    const double alpha = 2.0 * glm::length(rays.up) / height;
+    const double y_mag = magnified_limit(pano, frame, alpha);
+    if (y_mag > 0 && y_mag < 1e300) {
+        add_sorted(&ycuts, y_mag, range.y0, range.y1);
+        add_sorted(&ycuts, -y_mag, range.y0, range.y1);
+    }
     for (int r = 1; r < pano.rows; ++r)
         add_sorted(&ycuts, mesh_y_of_v(frame, double(pano.tiles[size_t(r * pano.columns)].core.y0) / pano.height),
                    range.y0, range.y1);
@@ -275,7 +309,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     mesh.rows = int(ys.size());
 
     const std::vector<Span> cols = column_spans(pano, light, us, ucut);
-    const std::vector<Span> rows = row_spans(pano, frame, light, ys, ycut);
+    const std::vector<Span> rows = row_spans(pano, frame, light, alpha, ys, ycut);
     for (const Span& rs : rows)
         for (const Span& cs : cols) {
             const int tile_index = rs.tile * pano.columns + cs.tile;
@@ -288,6 +322,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
                 MeshPiece piece;
                 piece.tile = tile_index;
                 piece.lit = cs.lit && rs.lit;
+                piece.minifies = rs.minifies;
                 piece.first_vertex = int(mesh.vertices.size());
                 piece.first_index = int(mesh.indices.size());
                 for (int r = r0; r <= r1; ++r)

@@ -41,6 +41,7 @@ struct MeshVertex {
 struct MeshPiece {
     int tile = 0;
     bool lit = false;
+    bool minifies = false; // some pixel of it may span more than one texel: sample trilinear
     int first_vertex = 0; // into ViewMesh::vertices
     int first_index = 0;  // into ViewMesh::indices
     int index_count = 0;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include "render/view_mesh.h"
 
 namespace pl {
@@ -213,7 +212,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
                     std::string* error) {
     const LightLayer* light = light_in && !light_in->empty() && light_in->texture ? light_in : nullptr;
     const CameraRays rays = camera_rays(camera, double(width) / double(height));
-    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light, getenv("PL_MESH_EPS") ? atof(getenv("PL_MESH_EPS")) : kMeshMaxErrorTexels);
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
     const GlProgram* plain = program("");
     const GlProgram* lit = light ? program(light_defines(light, composite)) : nullptr;
     if (!plain || (light && !lit)) {
@@ -224,11 +223,6 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
     glViewport(0, 0, width, height);
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
-    // Plain bilinear when no pixel of the view minifies (the usual kiosk view): the same fetch as
-    // a bare blit. Trilinear (implicit LOD, continuous across the seam: the mesh's u never jumps
-    // inside a triangle) only where some pixel spans more than one texel.
-    bilinear_only_ = !(pano.mipmapped && mesh.max_footprint > 1.0) || getenv("PL_FORCE_BILINEAR");
-    set_min_filter(pano, !bilinear_only_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(MeshVertex)), mesh.vertices.data(),
                  GL_STREAM_DRAW);
@@ -237,23 +231,32 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
                  GL_STREAM_DRAW);
     for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
     std::vector<char> used(pano.tiles.size(), 0);
+    // Plain bilinear on the pieces where no pixel minifies (the usual kiosk view, nearer the
+    // horizon): the same fetch as a bare blit. Trilinear (implicit LOD, continuous across the
+    // seam: the mesh's u never jumps inside a triangle) only on the pieces that may minify.
+    bilinear_only_ = true;
     for (const GlProgram* prog : {plain, lit}) {
         if (!prog) continue;
         const bool want_lit = prog == lit;
         glUseProgram(prog->id());
         set_camera(*prog, rays, width, height);
         if (want_lit) set_light_uniforms(*prog, *light, composite);
-        int bound = -1;
-        for (const MeshPiece& piece : mesh.pieces) {
-            if (piece.lit != want_lit || piece.index_count == 0) continue;
-            if (piece.tile != bound) {
+        for (const bool trilinear : {false, true}) {
+            bool filter_set = false;
+            for (const MeshPiece& piece : mesh.pieces) {
+                if (piece.lit != want_lit || piece.index_count == 0 || (piece.minifies && pano.mipmapped) != trilinear)
+                    continue;
+                if (!filter_set) {
+                    set_min_filter(pano, trilinear);
+                    filter_set = true;
+                }
+                if (trilinear) bilinear_only_ = false;
                 glBindTexture(GL_TEXTURE_2D, pano.tiles[size_t(piece.tile)].texture);
-                bound = piece.tile;
+                used[size_t(piece.tile)] = 1;
+                mesh_attributes(size_t(piece.first_vertex));
+                glDrawElements(GL_TRIANGLES, piece.index_count, GL_UNSIGNED_SHORT,
+                               reinterpret_cast<const void*>(size_t(piece.first_index) * sizeof(unsigned short)));
             }
-            used[size_t(piece.tile)] = 1;
-            mesh_attributes(size_t(piece.first_vertex));
-            glDrawElements(GL_TRIANGLES, piece.index_count, GL_UNSIGNED_SHORT,
-                           reinterpret_cast<const void*>(size_t(piece.first_index) * sizeof(unsigned short)));
         }
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
@@ -262,6 +265,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, con
         glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);
         glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.cap_vertices.size() * sizeof(MeshVertex)),
                      mesh.cap_vertices.data(), GL_STREAM_DRAW);
+        set_min_filter(pano, true);
         if (!draw_caps(pano, frame, rays, width, height, light, composite, mesh.cap_vertices.size(), error)) return false;
         std::fill(used.begin(), used.end(), 1);
     }
