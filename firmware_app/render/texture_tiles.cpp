@@ -1,6 +1,6 @@
 // texture_tiles.cpp: tile planning, border extraction and upload (see texture_tiles.h).
 #include "render/texture_tiles.h"
-#include <GLES2/gl2.h>
+#include <GLES3/gl3.h>
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -107,6 +107,9 @@ bool upload_panorama(const Image& image, const GlCaps& caps, int max_size, Panor
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mip ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, plan.border == 0 ? GL_REPEAT : GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        // Levels 0-4 only: a tile's 16-texel border makes those equal to the untiled texture's
+        // (GLES 3; GLES 2 has no max level, and its views rarely minify 16 times).
+        if (mip && caps.gles_major >= 3) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 4);
         if (mip) glGenerateMipmap(GL_TEXTURE_2D);
         out->mipmapped = mip;
         out->tiles.push_back(tile);
