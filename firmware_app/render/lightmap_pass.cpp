@@ -147,6 +147,8 @@ void highlight_bounds(const Highlight& h, int width, int height, LightLayer* out
             const long long c0 = (long long)std::floor(a) - 2, c1 = (long long)std::ceil(b) + 2;
             for (long long c = c0; c <= c1 && c - c0 < width; ++c) marked[size_t(((c % width) + width) % width)] = 1;
         }
+    out->width = width;
+    out->height = height;
     out->lit_x0 = out->lit_x1 = out->lit_y0 = out->lit_y1 = 0;
     if (!any) return;
     // The longest unmarked run, round the circle.
