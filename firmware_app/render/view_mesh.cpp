@@ -252,6 +252,65 @@ std::vector<Span> row_spans(const PanoramaTexture& pano, const PanoramaFrame& fr
     return spans;
 }
 
+// Vertices and indices of the grid cells between column span `cs` and row span `rs`, in bands
+// of at most 65536 vertices (16-bit indices, GLES 2).
+void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
+                 const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
+                 const Span& cs, const Span& rs, ViewMesh* out) {
+    ViewMesh& mesh = *out;
+    const int tile_index = rs.tile * pano.columns + cs.tile;
+    const TextureTile& tile = pano.tiles[size_t(tile_index)];
+    const int nc = cs.last - cs.first + 1;
+    const int band = std::max(1, 65535 / nc - 1);
+    for (int r0 = rs.first; r0 < rs.last; r0 += band) {
+        const int r1 = std::min(rs.last, r0 + band);
+        MeshPiece piece;
+        piece.tile = tile_index;
+        piece.lit = cs.lit && rs.lit;
+        piece.minifies = rs.minifies;
+        piece.first_vertex = int(mesh.vertices.size());
+        piece.first_index = int(mesh.indices.size());
+        for (int r = r0; r <= r1; ++r)
+            for (int c = cs.first; c <= cs.last; ++c) {
+                const double u = us[size_t(c)], v = vs[size_t(r)], y = ys[size_t(r)];
+                double d1 = 0, d2 = 0;
+                v_derivatives(frame, y, &d1, &d2);
+                MeshVertex mv{};
+                mv.u = float(u);
+                mv.y = float(y);
+                mv.r = 1.f;
+                const double ts = pano.border == 0 ? 1.0 : double(pano.height) / tile.tex_height;
+                if (pano.border == 0) {
+                    mv.tx = float(u - cs.wrap);
+                    mv.ty = float(v);
+                } else {
+                    mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
+                    mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
+                }
+                mv.tq = float(ts * d2 / 2);
+                mv.tr = float(ts * d1 * y);
+                if (piece.lit) {
+                    const double ls = double(light->height) / light->tex_height;
+                    mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
+                    mv.ly = float((v * light->height - light->y0) / light->tex_height);
+                    mv.lq = float(ls * d2 / 2);
+                    mv.lr = float(ls * d1 * y);
+                }
+                mesh.vertices.push_back(mv);
+            }
+        for (int r = 0; r < r1 - r0; ++r)
+            for (int c = 0; c + 1 < nc; ++c) {
+                const auto a = static_cast<unsigned short>(r * nc + c);
+                const auto b = static_cast<unsigned short>(a + nc);
+                mesh.indices.insert(mesh.indices.end(),
+                                    {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
+                                     static_cast<unsigned short>(b + 1), b});
+            }
+        piece.index_count = int(mesh.indices.size()) - piece.first_index;
+        mesh.pieces.push_back(piece);
+    }
+}
+
 } // namespace
 
 ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
@@ -311,60 +370,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     const std::vector<Span> cols = column_spans(pano, light, us, ucut);
     const std::vector<Span> rows = row_spans(pano, frame, light, alpha, ys, ycut);
     for (const Span& rs : rows)
-        for (const Span& cs : cols) {
-            const int tile_index = rs.tile * pano.columns + cs.tile;
-            const TextureTile& tile = pano.tiles[size_t(tile_index)];
-            const int nc = cs.last - cs.first + 1;
-            // Rows in bands of at most 65536 vertices (16-bit indices, GLES 2).
-            const int band = std::max(1, 65535 / nc - 1);
-            for (int r0 = rs.first; r0 < rs.last; r0 += band) {
-                const int r1 = std::min(rs.last, r0 + band);
-                MeshPiece piece;
-                piece.tile = tile_index;
-                piece.lit = cs.lit && rs.lit;
-                piece.minifies = rs.minifies;
-                piece.first_vertex = int(mesh.vertices.size());
-                piece.first_index = int(mesh.indices.size());
-                for (int r = r0; r <= r1; ++r)
-                    for (int c = cs.first; c <= cs.last; ++c) {
-                        const double u = us[size_t(c)], v = vs[size_t(r)], y = ys[size_t(r)];
-                        double d1 = 0, d2 = 0;
-                        v_derivatives(frame, y, &d1, &d2);
-                        MeshVertex mv{};
-                        mv.u = float(u);
-                        mv.y = float(y);
-                        mv.r = 1.f;
-                        const double ts = pano.border == 0 ? 1.0 : double(pano.height) / tile.tex_height;
-                        if (pano.border == 0) {
-                            mv.tx = float(u - cs.wrap);
-                            mv.ty = float(v);
-                        } else {
-                            mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
-                            mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
-                        }
-                        mv.tq = float(ts * d2 / 2);
-                        mv.tr = float(ts * d1 * y);
-                        if (piece.lit) {
-                            const double ls = double(light->height) / light->tex_height;
-                            mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
-                            mv.ly = float((v * light->height - light->y0) / light->tex_height);
-                            mv.lq = float(ls * d2 / 2);
-                            mv.lr = float(ls * d1 * y);
-                        }
-                        mesh.vertices.push_back(mv);
-                    }
-                for (int r = 0; r < r1 - r0; ++r)
-                    for (int c = 0; c + 1 < nc; ++c) {
-                        const auto a = static_cast<unsigned short>(r * nc + c);
-                        const auto b = static_cast<unsigned short>(a + nc);
-                        mesh.indices.insert(mesh.indices.end(),
-                                            {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
-                                             static_cast<unsigned short>(b + 1), b});
-                    }
-                piece.index_count = int(mesh.indices.size()) - piece.first_index;
-                mesh.pieces.push_back(piece);
-            }
-        }
+        for (const Span& cs : cols) emit_pieces(pano, frame, light, us, ys, vs, cs, rs, &mesh);
     // Caps: a fan over the same column lines as the mesh's edge row, so no crack between them.
     for (int side = 0; side < 2; ++side) {
         if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;
