@@ -2,9 +2,8 @@
 // PL_EXACT) cannot carry it: the caps around the poles. Per pixel: ray -> panorama uv
 // (projection.glsl) -> this tile's texel -> explicit-gradient sample, then the light map
 // composited over the photo.
-// PL_IMPLICIT_SEAM: one GL_REPEAT texture, implicit derivatives with a seam-free choice of u.
-// Otherwise (tiles): explicit gradients; the panorama is drawn once per visible tile, each pixel
-// belongs to exactly one tile's core (half-open ranges in panorama pixels), the others discard.
+// Explicit gradients; the caps are drawn once per tile, each pixel belongs to exactly one tile's
+// core (half-open ranges in panorama pixels), the others discard.
 PL_VARYING vec3 v_ray;
 uniform sampler2D u_photo;
 uniform vec3 u_ray_dx;        // ray step per pixel to the right
@@ -28,29 +27,6 @@ void main() {
     vec3 ray = v_ray / dot(v_ray, u_view_dir);
     pl_dir_to_uv_grad(ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
     vec4 colour;
-#ifdef PL_IMPLICIT_SEAM
-    // One GL_REPEAT texture. u jumps from 1 to 0 at the seam and fract(u + 0.5) - 0.5 jumps at
-    // the opposite column; both name the same texel under GL_REPEAT, so each 2x2 quad samples
-    // with one that is continuous there and the implicit mip level never sees the jump.
-    float ua = uv.x;
-    float ub = fract(uv.x + 0.5) - 0.5;
-    // ub only where ua visibly jumps (fwidth ~1 there): on ties rounding noise would let the
-    // pixels of one quad choose differently, and the quad would see a jump of 1.
-    colour = PL_TEX(u_photo, vec2(fwidth(ua) > fwidth(ub) + 0.25 ? ub : ua, uv.y));
-#if defined(PL_HAVE_GRAD) && defined(PL_POLES)
-    // Near an equirectangular pole a pixel spans many columns but few rows: an isotropic mip
-    // level would average the whole image into a grey dot. There, sample with the column
-    // footprint capped at 8 times the row footprint (8:1 anisotropy).
-    vec2 gdx = uvdx * u_pano_size, gdy = uvdy * u_pano_size;
-    float ufoot = max(abs(gdx.x), abs(gdy.x));
-    float cap = max(8.0 * max(abs(gdx.y), abs(gdy.y)), 1.0);
-    if (ufoot > cap) {
-        gdx.x *= cap / ufoot;
-        gdy.x *= cap / ufoot;
-        colour = PL_TEXGRAD(u_photo, uv, gdx / u_pano_size, gdy / u_pano_size);
-    }
-#endif
-#else
     vec2 p = uv * u_pano_size;
     if (p.x < u_tile_core.x || p.x >= u_tile_core.y || p.y < u_tile_core.z || p.y >= u_tile_core.w) discard;
     // Column relative to the tile centre, wrapped into [-W/2, W/2): continuous over the tile and
@@ -59,7 +35,9 @@ void main() {
     rel -= u_pano_size.x * floor(rel / u_pano_size.x + 0.5);
     vec2 tc = vec2(rel + u_tile_map.y, p.y + u_tile_map.z) * u_tile_inv_size;
     // Footprint in panorama texels, from the analytic gradient (continuous at the seam and under
-    // discard), with the pole's anisotropy cap as above.
+    // discard). Near an equirectangular pole a pixel spans many columns but few rows: an isotropic
+    // level would average the whole image into a grey dot, so the column footprint is capped at
+    // 8 times the row footprint (8:1 anisotropy).
     vec2 gdx = uvdx * u_pano_size, gdy = uvdy * u_pano_size;
     float ufoot = max(abs(gdx.x), abs(gdy.x));
     float cap = max(8.0 * max(abs(gdx.y), abs(gdy.y)), 1.0);
@@ -75,7 +53,6 @@ void main() {
         gdy *= 16.0 / foot;
     }
     colour = PL_TEXGRAD(u_photo, tc, gdx * u_tile_inv_size, gdy * u_tile_inv_size);
-#endif
 #ifdef PL_LIGHT
     // Light-map column, wrapped to within half a turn of the lit range's centre: inside the
     // texture where light is, outside (zero margin, clamped) elsewhere.

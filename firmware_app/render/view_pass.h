@@ -79,10 +79,6 @@ private:
     std::map<unsigned, bool> trilinear_now_;
 };
 
-// Indices of the tiles a view can touch (conservative: a grid of rays with margins, every tile
-// when a pole is in view). Exposed for the tests.
-std::vector<int> visible_tiles(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays);
-
 // The fullscreen triangle both passes draw (attribute 0, vec2 NDC).
 unsigned make_fullscreen_triangle();
 
