@@ -1,8 +1,9 @@
-// view.frag.glsl: the panorama view. Per pixel: ray -> panorama uv (projection.glsl) -> this
-// tile's texel -> explicit-gradient sample, then the light map composited over the photo.
-// PL_IMPLICIT_SEAM: one GL_REPEAT texture, implicit derivatives with a seam-free choice of u.
-// Otherwise (tiles): explicit gradients; the panorama is drawn once per visible tile, each pixel
-// belongs to exactly one tile's core (half-open ranges in panorama pixels), the others discard.
+// view.frag.glsl: the panorama view per pixel, where the view mesh (view_mesh.vert.glsl with
+// PL_EXACT) cannot carry it: the caps around the poles. Per pixel: ray -> panorama uv
+// (projection.glsl) -> this tile's texel -> explicit-gradient sample, then the light map
+// composited over the photo.
+// Explicit gradients; the caps are drawn once per tile, each pixel belongs to exactly one tile's
+// core (half-open ranges in panorama pixels), the others discard.
 PL_VARYING vec3 v_ray;
 uniform sampler2D u_photo;
 uniform vec3 u_ray_dx;        // ray step per pixel to the right
@@ -12,39 +13,20 @@ uniform vec2 u_pano_size;     // panorama W, H in pixels
 uniform vec3 u_tile_map;      // x: tile centre column; y: texture x of that centre; z: texture y - panorama y
 uniform vec2 u_tile_inv_size; // 1 / tile texture size
 uniform vec4 u_tile_core;     // panorama pixel range [x, y) x [z, w) this tile draws
+uniform vec3 u_view_dir;      // unit view direction: the mesh's point scaled onto the image plane
 #ifdef PL_LIGHT
 uniform sampler2D u_light;
-uniform vec4 u_light_map;     // x: light map W, y: its border columns, z: texture width, w: gain
+uniform vec4 u_light_map;     // x, y: light map W, H (whole panorama); z, w: light-map texel of texture texel 0
+uniform vec4 u_light_tex;     // x, y: texture size; z: centre column of the lit range (texture x); w: gain
 uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
 #endif
 
 void main() {
     vec2 uv, uvdx, uvdy;
-    pl_dir_to_uv_grad(v_ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
+    // The ray at the image plane's scale (forward component 1), as u_ray_dx/dy's steps are.
+    vec3 ray = v_ray / dot(v_ray, u_view_dir);
+    pl_dir_to_uv_grad(ray, u_ray_dx, u_ray_dy, u_frame, uv, uvdx, uvdy);
     vec4 colour;
-#ifdef PL_IMPLICIT_SEAM
-    // One GL_REPEAT texture. u jumps from 1 to 0 at the seam and fract(u + 0.5) - 0.5 jumps at
-    // the opposite column; both name the same texel under GL_REPEAT, so each 2x2 quad samples
-    // with one that is continuous there and the implicit mip level never sees the jump.
-    float ua = uv.x;
-    float ub = fract(uv.x + 0.5) - 0.5;
-    // ub only where ua visibly jumps (fwidth ~1 there): on ties rounding noise would let the
-    // pixels of one quad choose differently, and the quad would see a jump of 1.
-    colour = PL_TEX(u_photo, vec2(fwidth(ua) > fwidth(ub) + 0.25 ? ub : ua, uv.y));
-#if defined(PL_HAVE_GRAD) && defined(PL_POLES)
-    // Near an equirectangular pole a pixel spans many columns but few rows: an isotropic mip
-    // level would average the whole image into a grey dot. There, sample with the column
-    // footprint capped at 8 times the row footprint (8:1 anisotropy).
-    vec2 gdx = uvdx * u_pano_size, gdy = uvdy * u_pano_size;
-    float ufoot = max(abs(gdx.x), abs(gdy.x));
-    float cap = max(8.0 * max(abs(gdx.y), abs(gdy.y)), 1.0);
-    if (ufoot > cap) {
-        gdx.x *= cap / ufoot;
-        gdy.x *= cap / ufoot;
-        colour = PL_TEXGRAD(u_photo, uv, gdx / u_pano_size, gdy / u_pano_size);
-    }
-#endif
-#else
     vec2 p = uv * u_pano_size;
     if (p.x < u_tile_core.x || p.x >= u_tile_core.y || p.y < u_tile_core.z || p.y >= u_tile_core.w) discard;
     // Column relative to the tile centre, wrapped into [-W/2, W/2): continuous over the tile and
@@ -53,7 +35,9 @@ void main() {
     rel -= u_pano_size.x * floor(rel / u_pano_size.x + 0.5);
     vec2 tc = vec2(rel + u_tile_map.y, p.y + u_tile_map.z) * u_tile_inv_size;
     // Footprint in panorama texels, from the analytic gradient (continuous at the seam and under
-    // discard), with the pole's anisotropy cap as above.
+    // discard). Near an equirectangular pole a pixel spans many columns but few rows: an isotropic
+    // level would average the whole image into a grey dot, so the column footprint is capped at
+    // 8 times the row footprint (8:1 anisotropy).
     vec2 gdx = uvdx * u_pano_size, gdy = uvdy * u_pano_size;
     float ufoot = max(abs(gdx.x), abs(gdy.x));
     float cap = max(8.0 * max(abs(gdx.y), abs(gdy.y)), 1.0);
@@ -69,16 +53,18 @@ void main() {
         gdy *= 16.0 / foot;
     }
     colour = PL_TEXGRAD(u_photo, tc, gdx * u_tile_inv_size, gdy * u_tile_inv_size);
-#endif
 #ifdef PL_LIGHT
-    // The light map has a wrapped border column on each side, so bilinear is seamless too.
-    vec2 ltc = vec2((uv.x * u_light_map.x + u_light_map.y) / u_light_map.z, uv.y);
-    vec3 light = PL_TEX(u_light, ltc).rgb;
+    // Light-map column, wrapped to within half a turn of the lit range's centre: inside the
+    // texture where light is, outside (zero margin, clamped) elsewhere.
+    float lx = uv.x * u_light_map.x - u_light_map.z;
+    lx -= u_light_map.x * floor((lx - u_light_tex.z) / u_light_map.x + 0.5);
+    vec2 ltc = vec2(lx, uv.y * u_light_map.y - u_light_map.w) / u_light_tex.xy;
+    float light = PL_TEX(u_light, ltc).r;
 #ifdef PL_LIGHT_ALPHA
-    colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_map.w, 0.0, 1.0));
+    colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_tex.w, 0.0, 1.0));
 #else
     // photo * (1 + gain * light) in linear light, applied to the gamma-2.2 encoded photo.
-    colour.rgb = colour.rgb * pow(vec3(1.0) + u_light_map.w * light, vec3(1.0 / 2.2));
+    colour.rgb = colour.rgb * pow(1.0 + u_light_tex.w * light, 1.0 / 2.2);
 #endif
 #endif
     PL_FRAG_COLOUR = vec4(colour.rgb, 1.0);

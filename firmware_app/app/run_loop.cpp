@@ -517,6 +517,7 @@ int run_player(const RunOptions& o) {
         }
         rec.rss_kb = rss_kb;
         rec.gl_live_objects = gl_probe;
+        rec.lightmap_errors = frame_renderer_lightmap_errors(renderer.get());
         // The fixed clock does not wait for ready_for_frame(): present() waited for the held
         // frame's flip itself.
         if (holding) write_held(display->last_present_ns() != shown_before ? display->last_present_ns() : 0);

@@ -26,6 +26,7 @@ struct TraceRecord {
     int64_t gl_live_objects = 0;    // live GL objects (sampled every 30 frames): flat unless they leak
     double present_t = -1.0;        // when the frame reached the screen (the page-flip event's
                                     // time on KMS), s since the run's start; < 0: null
+    int64_t lightmap_errors = 0;    // failed light-map updates so far (the last good map stays)
 };
 
 struct TraceWriter {
