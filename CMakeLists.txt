@@ -34,6 +34,11 @@ endif()
 add_library(pl_warnings INTERFACE)
 target_compile_options(pl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${PANOLIGHT_WERROR}>:-Werror>)
+# GCC 12 at -O2/-O3 reports a false -Wrestrict inside libstdc++'s inlined
+# operator+(const char*, std::string&&) (GCC bug 105651, fixed in GCC 13): any "lit" + str may
+# trip it, so it is switched off for that compiler alone rather than worked around call by call.
+target_compile_options(pl_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 if(PANOLIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
