@@ -531,9 +531,12 @@ void read_knob(Reader& r, const toml::table& root, Config* c) {
     r.boolean(*k, p, "long_press_cycles", &s.long_press_cycles);
     if (r.number(*k, p, "ease_time_s", &s.ease_time_s, 0.0, 5.0) && s.ease_time_s <= 0.0)
         r.error(k->get("ease_time_s")->source(), p + "ease_time_s", "must be > 0");
-    r.boolean(*k, p, "azimuth_wrap", &s.azimuth_wrap);
+    const bool wrap = r.boolean(*k, p, "azimuth_wrap", &s.azimuth_wrap);
     const bool amin = r.number(*k, p, "azimuth_min_deg", &s.azimuth_min_deg, -180.0, 180.0);
     const bool amax = r.number(*k, p, "azimuth_max_deg", &s.azimuth_max_deg, -180.0, 180.0);
+    // Named limits win over the scene's range; without azimuth_wrap they mean a clamped range.
+    s.azimuth_range_given = wrap || amin || amax;
+    if (!wrap && (amin || amax)) s.azimuth_wrap = false;
     if ((amin || amax) && s.azimuth_min_deg >= s.azimuth_max_deg)
         r.error(k->get(amax ? "azimuth_max_deg" : "azimuth_min_deg")->source(),
                 p + (amax ? "azimuth_max_deg" : "azimuth_min_deg"),
@@ -543,6 +546,7 @@ void read_knob(Reader& r, const toml::table& root, Config* c) {
                p + (amax ? "azimuth_max_deg" : "azimuth_min_deg"), "ignored while knob.azimuth_wrap = true");
     const bool emin = r.number(*k, p, "elevation_min_deg", &s.elevation_min_deg, -90.0, 90.0);
     const bool emax = r.number(*k, p, "elevation_max_deg", &s.elevation_max_deg, -90.0, 90.0);
+    s.elevation_range_given = emin || emax;
     if ((emin || emax) && s.elevation_min_deg >= s.elevation_max_deg)
         r.error(k->get(emax ? "elevation_max_deg" : "elevation_min_deg")->source(),
                 p + (emax ? "elevation_max_deg" : "elevation_min_deg"),
@@ -554,7 +558,9 @@ void read_demo(Reader& r, const toml::table& root, Config* c) {
     if (!d) return;
     const std::string p = "demo.";
     ControlSettings& s = c->control;
-    r.check_keys(*d, p, {"idle_timeout_s", "day_length_s", "night_speedup", "pan_deg_per_s", "blend_s", "start"});
+    r.check_keys(*d, p, {"idle_timeout_s", "day_length_s", "night_speedup", "pan_deg_per_s", "blend_s", "start", "sun"});
+    std::string sun;
+    if (r.choice(*d, p, "sun", {"auto", "real", "showcase"}, &sun)) parse_demo_sun(sun, &s.demo_sun);
     r.number(*d, p, "idle_timeout_s", &s.idle_timeout_s, 0.0, 1e6);
     if (r.number(*d, p, "day_length_s", &s.demo_day_length_s, 0.0, 1e6) && s.demo_day_length_s <= 0.0)
         r.error(d->get("day_length_s")->source(), p + "day_length_s", "must be > 0");
@@ -562,6 +568,22 @@ void read_demo(Reader& r, const toml::table& root, Config* c) {
     r.number(*d, p, "pan_deg_per_s", &s.demo_pan_deg_per_s, -90.0, 90.0);
     r.number(*d, p, "blend_s", &s.demo_blend_s, 0.0, 60.0);
     r.boolean(*d, p, "start", &s.start_in_demo);
+}
+
+// [view]: the camera (control/view_follow.h, docs/control.md "The view follows the light").
+void read_view(Reader& r, const toml::table& root, Config* c) {
+    const toml::table* v = r.table(root, "", "view");
+    if (!v) return;
+    const std::string p = "view.";
+    ViewSettings& s = c->control.view;
+    r.check_keys(*v, p, {"follow", "ease_time_s", "max_speed_deg_per_s", "max_pitch_deg"});
+    std::string follow;
+    if (r.choice(*v, p, "follow", {"patch", "pan", "fixed"}, &follow)) parse_view_follow(follow, &s.follow);
+    if (r.number(*v, p, "ease_time_s", &s.ease_time_s, 0.0, 30.0) && s.ease_time_s <= 0.0)
+        r.error(v->get("ease_time_s")->source(), p + "ease_time_s", "must be > 0");
+    if (r.number(*v, p, "max_speed_deg_per_s", &s.max_speed_deg_s, 0.0, 720.0) && s.max_speed_deg_s <= 0.0)
+        r.error(v->get("max_speed_deg_per_s")->source(), p + "max_speed_deg_per_s", "must be > 0");
+    r.number(*v, p, "max_pitch_deg", &s.max_pitch_deg, 0.0, 89.0);
 }
 
 void read_log(Reader& r, const toml::table& root, Config* c) {
@@ -588,7 +610,7 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
         r.flush();
         return false;
     }
-    r.check_keys(root, "", {"scene", "display", "input", "knob", "demo", "location", "log"});
+    r.check_keys(root, "", {"scene", "display", "input", "knob", "demo", "location", "view", "log"});
     if (r.string(root, "", "scene", &c.scene) && !c.scene.empty()) {
         c.scene = resolve(path, c.scene);
         if (!path_exists(c.scene)) r.error(root.get("scene")->source(), "scene", "no such file: " + c.scene);
@@ -598,6 +620,7 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
     read_location(r, root, &c); // before [knob]: nothing there depends on it, but keep file order-free
     read_knob(r, root, &c);
     read_demo(r, root, &c);
+    read_view(r, root, &c);
     read_log(r, root, &c);
     if (r.error_count() > 0) {
         r.flush();

@@ -14,13 +14,18 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "app/frame_renderer.h"
 #include "app/log.h"
 #include "app/trace.h"
 #include "control/controller.h"
+#include "control/scene_light.h"
+#include "control/solar.h"
+#include "control/view_follow.h"
 #include "display/display.h"
 #include "input/input.h"
+#include "render/camera.h"
 #include "scene/scene.h"
 #ifdef PANOLIGHT_HAVE_SYSTEMD
 #include <systemd/sd-daemon.h>
@@ -147,23 +152,6 @@ bool same_input(const InputConfig& a, const InputConfig& b) {
            a.grab == b.grab;
 }
 
-// Every field of ControlSettings (control/controller.h); a field added there must be added here
-// or a reload will not notice that it changed.
-bool same_control(const ControlSettings& a, const ControlSettings& b) {
-    return a.start_axis == b.start_axis && a.degrees_per_detent == b.degrees_per_detent &&
-           a.minutes_per_detent == b.minutes_per_detent && a.long_press_cycles == b.long_press_cycles &&
-           a.azimuth_wrap == b.azimuth_wrap && a.azimuth_min_deg == b.azimuth_min_deg &&
-           a.azimuth_max_deg == b.azimuth_max_deg && a.elevation_min_deg == b.elevation_min_deg &&
-           a.elevation_max_deg == b.elevation_max_deg && a.ease_time_s == b.ease_time_s &&
-           a.idle_timeout_s == b.idle_timeout_s && a.demo_day_length_s == b.demo_day_length_s &&
-           a.demo_night_speedup == b.demo_night_speedup && a.demo_pan_deg_per_s == b.demo_pan_deg_per_s &&
-           a.demo_blend_s == b.demo_blend_s && a.start_in_demo == b.start_in_demo &&
-           a.latitude_deg == b.latitude_deg && a.longitude_deg == b.longitude_deg &&
-           a.utc_offset_hours == b.utc_offset_hours && a.year == b.year && a.month == b.month && a.day == b.day &&
-           a.start_clock_min == b.start_clock_min && a.refraction == b.refraction &&
-           a.north_azimuth_deg == b.north_azimuth_deg;
-}
-
 // The display keys need a new display (a restart): a reload names each one that changed and
 // keeps the running value.
 void keep_display(const DisplayConfig& running, const Config& fresh_config, DisplayConfig* fresh) {
@@ -194,6 +182,101 @@ bool load_scene_for_run(const Config& config, Scene* scene) {
         return false;
     }
     return true;
+}
+
+// Angles the trace writes with 6 decimals are drawn as exactly those decimals, so that
+// `panolight render --view YAW,PITCH,FOV --sun AZ,EL` of the traced numbers is the same picture.
+double q6(double x) { return std::round(x * 1e6) / 1e6; }
+
+Light shown_light(const Light& l) {
+    Light s = l;
+    s.azimuth_deg = q6(l.azimuth_deg);
+    s.elevation_deg = q6(l.elevation_deg);
+    return s;
+}
+
+// The camera that keeps the light on screen ([view], control/view_follow.h) and what it reads:
+// the scene's survey and the shown light's lit polygons (never pixels).
+struct Showcase {
+    PanoramaFrame pano;
+    ViewFrame frame;
+    double aspect = 1.0;
+    ViewFollower follower{ViewSettings{}, ViewFrame{}, ViewAim{}};
+    Highlight highlight;                  // the shown light's lit polygons
+    std::vector<PatchGroup> groups;
+    Light preview_of;                     // the preview light the aim below was taken for
+    std::optional<ViewAim> preview;
+    int64_t last_ns = 0;
+};
+
+// The follower's frame: the pitch range inside which camera.h's clamp leaves the view alone.
+ViewFrame view_frame_for(const PanoramaFrame& pano, double fov_deg, double aspect) {
+    ViewFrame f;
+    const Camera up = clamp_camera(pano, Camera{0.0, 89.0, fov_deg}, aspect);
+    const Camera down = clamp_camera(pano, Camera{0.0, -89.0, fov_deg}, aspect);
+    f.vfov_deg = up.vfov_deg;
+    f.aspect = aspect;
+    f.pitch_max_deg = up.pitch_deg - 0.01;
+    f.pitch_min_deg = down.pitch_deg + 0.01;
+    if (f.pitch_min_deg > f.pitch_max_deg) f.pitch_min_deg = f.pitch_max_deg = 0.5 * (up.pitch_deg + down.pitch_deg);
+    return f;
+}
+
+// (Re)reads a scene: the follower's frame, the survey, and the controller's range and demo sun.
+void showcase_scene(Showcase* sc, const Scene& scene, const Config& config, const RunOptions& o, int w, int h,
+                    Controller* controller) {
+    sc->pano = scene.panorama.frame;
+    sc->aspect = static_cast<double>(w) / std::max(h, 1);
+    sc->frame = view_frame_for(sc->pano, o.fov_deg, sc->aspect);
+    sc->follower.reconfigure(config.control.view, sc->frame, ViewAim{o.yaw_deg, o.pitch_deg});
+    const int64_t t0 = monotonic_now_ns();
+    const LightSurvey survey = survey_scene(scene, sc->frame, config.control.view.max_pitch_deg);
+    PL_INFO("scene survey: %d sun directions in %.0f ms (view pitch %.1f..%.1f, fov %.1f), follow = %s",
+            survey.n_az * survey.n_el, static_cast<double>(monotonic_now_ns() - t0) / 1e6, sc->frame.pitch_min_deg,
+            sc->frame.pitch_max_deg, sc->frame.vfov_deg, view_follow_name(config.control.view.follow));
+    controller->set_light_survey(survey);
+    sc->preview.reset();
+}
+
+// One frame's camera: the follower eased toward the shown light's patch (or the demo's next
+// one), clamped like the renderer clamps and rounded to the trace's 6 decimals.
+Camera showcase_camera(Showcase* sc, const Scene& scene, const ControlOutput& out, const Light& shown,
+                       bool light_changed, int64_t now_ns, double pan_deg_per_s) {
+    if (light_changed) {
+        sc->highlight = compute_highlight(scene, shown, Method::exact, 64, 32);
+        sc->groups = patch_groups(sc->highlight, shown);
+    }
+    std::optional<ViewAim> preview;
+    if (out.has_preview && sc->groups.empty()) {
+        const Light& p = out.preview_light;
+        if (!sc->preview || p.azimuth_deg != sc->preview_of.azimuth_deg || p.elevation_deg != sc->preview_of.elevation_deg) {
+            const Highlight h = compute_highlight(scene, p, Method::exact, 64, 32);
+            const std::vector<PatchGroup> g = patch_groups(h, p);
+            sc->preview = g.empty() ? std::nullopt : std::optional<ViewAim>(ViewAim{g[0].yaw_deg, g[0].pitch_deg});
+            sc->preview_of = p;
+        }
+        preview = sc->preview;
+    }
+    ViewInput in;
+    in.dt_s = sc->last_ns > 0 && now_ns > sc->last_ns ? static_cast<double>(now_ns - sc->last_ns) * 1e-9 : 0.0;
+    sc->last_ns = now_ns;
+    in.demo = out.mode == ControlMode::demo;
+    in.groups = sc->groups;
+    in.preview = preview;
+    in.tour_deg_per_s = pan_deg_per_s;
+    in.pan_yaw_deg = out.view_yaw_deg;
+    const ViewAim aim = sc->follower.update(in);
+    Camera c = clamp_camera(sc->pano, Camera{aim.yaw_deg, aim.pitch_deg, sc->frame.vfov_deg}, sc->aspect);
+    c.yaw_deg = q6(wrap_deg_180(c.yaw_deg));
+    if (c.yaw_deg >= 180.0) c.yaw_deg -= 360.0;
+    c.pitch_deg = q6(c.pitch_deg);
+    c.vfov_deg = q6(c.vfov_deg);
+    // Rounding must not carry the view past the clamp's edge (the renderer would move it again).
+    const Camera again = clamp_camera(sc->pano, c, sc->aspect);
+    if (again.vfov_deg != c.vfov_deg) c.vfov_deg = std::floor(again.vfov_deg * 1e6) / 1e6;
+    if (again.pitch_deg != c.pitch_deg)
+        c.pitch_deg = (c.pitch_deg > 0 ? std::floor(again.pitch_deg * 1e6) : std::ceil(again.pitch_deg * 1e6)) / 1e6;
+    return c;
 }
 
 } // namespace
@@ -256,6 +339,9 @@ int run_player(const RunOptions& o) {
     for (const auto& b : inputs.backends) PL_INFO("input %s", b->name());
 
     Controller controller(config.control, scene.light, run_now()); // starts in demo if asked
+    Showcase showcase;
+    showcase.follower = ViewFollower(config.control.view, ViewFrame{}, ViewAim{o.yaw_deg, o.pitch_deg});
+    showcase_scene(&showcase, scene, config, o, display->width(), display->height(), &controller);
     int64_t detents_before = 0; // the trace's detents count on over a rebuilt controller
 
     TraceWriter trace;
@@ -276,7 +362,7 @@ int run_player(const RunOptions& o) {
     std::vector<InputEvent> events, pending;
     int64_t frame = 0;
     int64_t next_frame_real_ns = clock_origin_ns;
-    bool stop = false, first_present = true;
+    bool stop = false, first_present = true, scene_changed = false;
     int64_t script_done_at = -1;
     int64_t rss_kb = 0, gl_probe = 0;
     std::vector<InputHealth> health(inputs.backends.size());
@@ -352,13 +438,14 @@ int run_player(const RunOptions& o) {
                             }
                             health.assign(inputs.backends.size(), InputHealth{});
                         }
-                        if (!same_control(fresh.control, config.control)) {
+                        if (!(fresh.control == config.control)) {
                             // Rebuilt from the sun shown now, so the picture does not jump; the
                             // demo stays on if it was on.
                             const bool in_demo = controller.output().mode == ControlMode::demo;
                             detents_before += controller.output().detents;
                             controller = Controller(fresh.control, controller.output().light, t_now);
                             if (in_demo) controller.enter_demo(t_now);
+                            showcase_scene(&showcase, scene, fresh, o, display->width(), display->height(), &controller);
                             PL_INFO("control settings reloaded");
                         }
                         if (fresh.log.trace != config.log.trace) {
@@ -379,7 +466,9 @@ int run_player(const RunOptions& o) {
                         (fresh_renderer = create_renderer(fresh_scene, &error))) {
                         scene = fresh_scene;
                         renderer = std::move(fresh_renderer);
-                        frame_renderer_set_light(renderer.get(), controller.output().light);
+                        frame_renderer_set_light(renderer.get(), shown_light(controller.output().light));
+                        showcase_scene(&showcase, scene, config, o, display->width(), display->height(), &controller);
+                        scene_changed = true;
                         PL_INFO("reloaded %s", scene.path.c_str());
                     } else {
                         if (!error.empty()) PL_ERROR("%s", error.c_str());
@@ -421,12 +510,16 @@ int run_player(const RunOptions& o) {
 
         // 4. Highlight, only when the light moved.
         double recompute_us = 0.0;
-        if (out.light_changed || frame == 0) recompute_us = frame_renderer_set_light(renderer.get(), out.light);
+        const Light shown = shown_light(out.light);
+        const bool light_changed = out.light_changed || frame == 0 || scene_changed;
+        if (light_changed) recompute_us = frame_renderer_set_light(renderer.get(), shown);
 
-        // 5. Render.
-        const double yaw = o.yaw_deg + out.view_yaw_deg;
-        if (!frame_renderer_draw(renderer.get(), display->framebuffer(), display->width(), display->height(), yaw,
-                                 o.pitch_deg, o.fov_deg, &error)) {
+        // 5. The camera follows the light; render.
+        const Camera cam = showcase_camera(&showcase, scene, out, shown, light_changed, now,
+                                           config.control.demo_pan_deg_per_s);
+        scene_changed = false;
+        if (!frame_renderer_draw(renderer.get(), display->framebuffer(), display->width(), display->height(),
+                                 cam.yaw_deg, cam.pitch_deg, cam.vfov_deg, &error)) {
             PL_ERROR("render: %s", error.c_str());
             exit_code = 1;
             break;
@@ -474,14 +567,18 @@ int run_player(const RunOptions& o) {
         rec.frame = frame;
         rec.t = static_cast<double>(now - clock_origin_ns) / 1e9;
         rec.mode = control_mode_name(out.mode);
-        rec.sun_azimuth_deg = out.light.azimuth_deg;
-        rec.sun_elevation_deg = out.light.elevation_deg;
+        rec.sun_azimuth_deg = shown.azimuth_deg;
+        rec.sun_elevation_deg = shown.elevation_deg;
         rec.detents = detents_before + out.detents;
         rec.events = consumed;
         rec.recompute_us = recompute_us;
         rec.render_ms = render_ms;
         rec.latency_ms = latency_ms;
-        rec.view_yaw_deg = yaw;
+        rec.view_yaw_deg = cam.yaw_deg;
+        rec.view_pitch_deg = cam.pitch_deg;
+        rec.view_fov_deg = cam.vfov_deg;
+        rec.lit_screen_fraction = lit_screen_fraction(showcase.highlight, cam.yaw_deg, cam.pitch_deg, cam.vfov_deg,
+                                                      showcase.aspect);
         rec.input_connected = out.device_present;
         if (frame % 30 == 0) {
             // Health counters are logged when they change, at most every 30 frames.

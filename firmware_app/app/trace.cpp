@@ -28,9 +28,9 @@ std::string trace_line(const TraceRecord& r) {
     s += ",\"mode\":\"";
     s += r.mode;
     s += "\",";
-    put_number(&s, "sun_azimuth_deg", r.sun_azimuth_deg, 4);
+    put_number(&s, "sun_azimuth_deg", r.sun_azimuth_deg, 6);
     s += ",";
-    put_number(&s, "sun_elevation_deg", r.sun_elevation_deg, 4);
+    put_number(&s, "sun_elevation_deg", r.sun_elevation_deg, 6);
     snprintf(buf, sizeof buf, ",\"detents\":%lld,\"events\":%d,", static_cast<long long>(r.detents), r.events);
     s += buf;
     put_number(&s, "recompute_us", r.recompute_us, 2);
@@ -42,7 +42,13 @@ std::string trace_line(const TraceRecord& r) {
     else
         put_number(&s, "latency_ms", r.latency_ms, 3);
     s += ",";
-    put_number(&s, "view_yaw_deg", r.view_yaw_deg, 3);
+    put_number(&s, "view_yaw_deg", r.view_yaw_deg, 6);
+    s += ",";
+    put_number(&s, "view_pitch_deg", r.view_pitch_deg, 6);
+    s += ",";
+    put_number(&s, "view_fov_deg", r.view_fov_deg, 6);
+    s += ",";
+    put_number(&s, "lit_screen_fraction", r.lit_screen_fraction, 6);
     s += r.input_connected ? ",\"input_connected\":true" : ",\"input_connected\":false";
     snprintf(buf, sizeof buf, ",\"rss_kb\":%lld,\"gl_live_objects\":%lld}", static_cast<long long>(r.rss_kb),
              static_cast<long long>(r.gl_live_objects));

@@ -20,7 +20,10 @@ struct TraceRecord {
     double recompute_us = 0.0;      // 0 when the highlight was not recomputed this frame
     double render_ms = 0.0;         // frame start to the end of present()
     double latency_ms = -1.0;       // < 0: no event consumed this frame (written as null)
-    double view_yaw_deg = 0.0;
+    double view_yaw_deg = 0.0;      // the drawn camera (render --view YAW,PITCH,FOV draws the same)
+    double view_pitch_deg = 0.0;
+    double view_fov_deg = 0.0;
+    double lit_screen_fraction = 0.0; // of the frame's pixels, from the lit polygons (docs/trace.md)
     bool input_connected = true;
     int64_t rss_kb = 0;             // resident memory (sampled every 30 frames)
     int64_t gl_live_objects = 0;    // live GL objects (sampled every 30 frames): flat unless they leak

@@ -63,6 +63,25 @@ bool parse_knob_axis(const char* name, KnobAxis* out) {
     return false;
 }
 
+const char* demo_sun_name(DemoSun d) {
+    switch (d) {
+    case DemoSun::automatic: return "auto";
+    case DemoSun::real: return "real";
+    case DemoSun::showcase: return "showcase";
+    }
+    return "?";
+}
+
+bool parse_demo_sun(const std::string& name, DemoSun* out) {
+    for (DemoSun d : {DemoSun::automatic, DemoSun::real, DemoSun::showcase}) {
+        if (name == demo_sun_name(d)) {
+            *out = d;
+            return true;
+        }
+    }
+    return false;
+}
+
 bool validate_control_settings(const ControlSettings& s, std::string* error) {
     auto fail = [&](const char* what) {
         if (error) *error = what;
@@ -106,7 +125,7 @@ bool validate_control_settings(const ControlSettings& s, std::string* error) {
         return fail("start time: must be in [00:00, 24:00)");
     if (!finite(s.north_azimuth_deg) || std::fabs(s.north_azimuth_deg) > 360.0)
         return fail("north_azimuth_deg: must be within [-360, 360]");
-    return true;
+    return validate_view_settings(s.view, error);
 }
 
 Controller::Controller(const ControlSettings& settings, const Light& initial, int64_t now_ns)
@@ -127,6 +146,10 @@ Controller::Controller(const ControlSettings& settings, const Light& initial, in
     }
     daylight_min_ = up * 5.0;
 
+    az_limit_ = s_.azimuth_wrap ? AzLimit::wrap : AzLimit::clamp;
+    el_lo_ = s_.elevation_min_deg;
+    el_hi_ = s_.elevation_max_deg;
+    demo_sun_ = DemoSun::real; // showcase (and auto) need the scene: set_light_survey()
     axis_ = s_.start_axis;
     manual_axis_ = axis_ == KnobAxis::time_of_day ? KnobAxis::azimuth : axis_;
     manual_az_ = clamp_azimuth(wrap_deg_180(finite(initial.azimuth_deg) ? initial.azimuth_deg : 180.0));
@@ -162,20 +185,39 @@ Controller::Controller(const ControlSettings& settings, const Light& initial, in
 }
 
 double Controller::clamp_azimuth(double az) const {
-    if (s_.azimuth_wrap) return wrap_deg_180(az);
-    return std::clamp(az, s_.azimuth_min_deg, s_.azimuth_max_deg);
+    switch (az_limit_) {
+    case AzLimit::wrap: return wrap_deg_180(az);
+    case AzLimit::clamp: return std::clamp(az, s_.azimuth_min_deg, s_.azimuth_max_deg);
+    case AzLimit::arc: break;
+    }
+    const double d = wrap_deg_360(az - arc_lo_);
+    if (d <= arc_span_) return wrap_deg_180(arc_lo_ + d);
+    // Outside the arc: the nearer end (a turn past an end stops there).
+    return d - arc_span_ < 360.0 - d ? wrap_deg_180(arc_lo_ + arc_span_) : wrap_deg_180(arc_lo_);
 }
 
-double Controller::clamp_elevation(double el) const {
-    return std::clamp(el, s_.elevation_min_deg, s_.elevation_max_deg);
+double Controller::clamp_elevation(double el) const { return std::clamp(el, el_lo_, el_hi_); }
+
+KnobRange Controller::knob_range() const {
+    KnobRange r;
+    r.azimuth_wraps = az_limit_ == AzLimit::wrap;
+    r.azimuth_lo_deg = az_limit_ == AzLimit::clamp ? s_.azimuth_min_deg : arc_lo_;
+    r.azimuth_span_deg = az_limit_ == AzLimit::clamp ? s_.azimuth_max_deg - s_.azimuth_min_deg : arc_span_;
+    r.elevation_lo_deg = el_lo_;
+    r.elevation_hi_deg = el_hi_;
+    r.from_scene = az_limit_ == AzLimit::arc;
+    return r;
 }
 
 void Controller::target_from_clock(double clock_min, double* az, double* el) const {
     const SolarPosition p =
         solar_position(day_start_unix_s_ + clock_min * 60.0, s_.latitude_deg, s_.longitude_deg,
                        s_.refraction ? Refraction::standard : Refraction::none);
-    *az = clamp_azimuth(compass_to_scene_azimuth(p.azimuth_deg, s_.north_azimuth_deg));
-    *el = clamp_elevation(p.elevation_deg);
+    // The real sun keeps its real azimuth unless the config clamps it; only the configured
+    // elevation limits apply (the scene's range is the hand's, not the sky's).
+    const double az_real = compass_to_scene_azimuth(p.azimuth_deg, s_.north_azimuth_deg);
+    *az = az_limit_ == AzLimit::clamp ? clamp_azimuth(az_real) : az_real;
+    *el = std::clamp(p.elevation_deg, s_.elevation_min_deg, s_.elevation_max_deg);
 }
 
 // The clock time on the booth's date whose sun is closest (by angle) to (az, el): where the
@@ -212,6 +254,7 @@ void Controller::enter_demo(int64_t now_ns) {
     hold_el_ = el_.x;
     demo_elapsed_s_ = 0.0;
     demo_clock_min_ = axis_ == KnobAxis::time_of_day ? clock_min_ : nearest_clock_min(az_.x, el_.x);
+    if (demo_sun_ == DemoSun::showcase) showcase_phase_ = nearest_showcase_phase(az_.x, el_.x);
     pressed_ = long_seen_ = press_woke_ = false;
     PL_DEBUG("controller: idle, demo from %02d:%02d", static_cast<int>(demo_clock_min_) / 60,
              static_cast<int>(demo_clock_min_) % 60);
@@ -226,12 +269,14 @@ void Controller::take_over(int64_t now_ns) {
     manual_az_ = target_az_;
     manual_el_ = target_el_;
     if (axis_ == KnobAxis::time_of_day) {
-        clock_min_ = demo_elapsed_s_ >= s_.demo_blend_s ? demo_clock_min_
-                                                        : nearest_clock_min(target_az_, target_el_);
+        clock_min_ = demo_elapsed_s_ >= s_.demo_blend_s && demo_sun_ == DemoSun::real
+                         ? demo_clock_min_
+                         : nearest_clock_min(target_az_, target_el_);
     }
 }
 
 void Controller::apply_detents(int n) {
+    refresh_scene_limits();
     switch (axis_) {
     case KnobAxis::azimuth:
         manual_az_ = clamp_azimuth(manual_az_ + n * s_.degrees_per_detent);
@@ -242,6 +287,14 @@ void Controller::apply_detents(int n) {
     case KnobAxis::time_of_day:
         clock_min_ = std::fmod(clock_min_ + n * s_.minutes_per_detent, 1440.0);
         if (clock_min_ < 0.0) clock_min_ += 1440.0;
+        // Hours without a patch (night, the sun behind the window wall) are skipped: the clock
+        // goes on in the same direction to the first time that shows one.
+        if (shown_min_ > 0.0 && n != 0) {
+            const double step = (n > 0 ? 1.0 : -1.0) * std::max(2.0, std::fabs(s_.minutes_per_detent));
+            for (int i = 0; i < 1440 && !clock_shown(clock_min_); ++i) {
+                clock_min_ = std::fmod(clock_min_ + step + 1440.0, 1440.0);
+            }
+        }
         break;
     }
 }
@@ -305,22 +358,44 @@ void Controller::consume(const InputEvent& e, int64_t now_ns) {
     }
 }
 
+// The real day's clock. A whole day takes demo_day_length_s; the night part runs night_speedup
+// times faster. With the scene's survey "night" is every minute without a patch, and it runs fast
+// enough to take at most kDarkShare of the cycle.
+void Controller::advance_real_clock(double dt) {
+    constexpr double kDarkShare = 0.05;
+    double k = s_.demo_night_speedup, bright = daylight_min_;
+    if (shown_min_ > 0.0) {
+        bright = shown_min_;
+        k = std::max(k, (1440.0 - bright) / bright * (1.0 - kDarkShare) / kDarkShare);
+    }
+    const double rate = (bright + (1440.0 - bright) / k) / s_.demo_day_length_s;
+    bool up = false;
+    if (shown_min_ > 0.0) {
+        up = clock_shown(demo_clock_min_);
+    } else {
+        const SolarPosition p = solar_position(day_start_unix_s_ + demo_clock_min_ * 60.0, s_.latitude_deg,
+                                               s_.longitude_deg, Refraction::none);
+        up = p.geometric_elevation_deg > 0.0;
+    }
+    demo_clock_min_ = std::fmod(demo_clock_min_ + (up ? rate : rate * k) * dt, 1440.0);
+}
+
 void Controller::advance_demo(double dt) {
     demo_elapsed_s_ += dt;
-    // A whole day takes demo_day_length_s; the night part runs night_speedup times faster.
-    const double k = s_.demo_night_speedup;
-    const double rate = (daylight_min_ + (1440.0 - daylight_min_) / k) / s_.demo_day_length_s;
-    const SolarPosition p = solar_position(day_start_unix_s_ + demo_clock_min_ * 60.0,
-                                           s_.latitude_deg, s_.longitude_deg, Refraction::none);
-    const double speed = p.geometric_elevation_deg > 0.0 ? rate : rate * k;
-    demo_clock_min_ = std::fmod(demo_clock_min_ + speed * dt, 1440.0);
-
     double az = 0.0, el = 0.0;
-    target_from_clock(demo_clock_min_, &az, &el);
+    if (demo_sun_ == DemoSun::showcase) {
+        showcase_phase_ = std::fmod(showcase_phase_ + dt / s_.demo_day_length_s, 1.0);
+        showcase_target(showcase_phase_, &az, &el);
+    } else {
+        advance_real_clock(dt);
+        target_from_clock(demo_clock_min_, &az, &el);
+    }
     const double b = s_.demo_blend_s > 0.0 ? smoothstep01(demo_elapsed_s_ / s_.demo_blend_s) : 1.0;
-    const double daz = s_.azimuth_wrap ? wrap_deg_180(az - hold_az_) : az - hold_az_;
-    target_az_ = clamp_azimuth(hold_az_ + b * daz);
-    target_el_ = clamp_elevation(hold_el_ + b * (el - hold_el_));
+    const double daz = az_limit_ != AzLimit::clamp ? wrap_deg_180(az - hold_az_) : az - hold_az_;
+    // The demo's sun is not the hand's: only configured limits hold it (the scene's range would
+    // stop the real sun's path).
+    target_az_ = az_limit_ == AzLimit::clamp ? clamp_azimuth(hold_az_ + b * daz) : wrap_deg_180(hold_az_ + b * daz);
+    target_el_ = std::clamp(hold_el_ + b * (el - hold_el_), s_.elevation_min_deg, s_.elevation_max_deg);
 }
 
 // Exact critically damped spring toward a fixed target over dt: e(t) = (e0 + (v0 + w e0) t) e^-wt.
@@ -333,14 +408,17 @@ void Controller::ease(double dt) {
         sp.v = (sp.v - w * a * dt) * ex;
         return e1;
     };
-    const double az_err = s_.azimuth_wrap ? wrap_deg_180(az_.x - target_az_) : az_.x - target_az_;
+    const bool wraps = az_limit_ != AzLimit::clamp;
+    const double az_err = wraps ? wrap_deg_180(az_.x - target_az_) : az_.x - target_az_;
     double e_az = step(az_, az_err);
     double e_el = step(el_, el_.x - target_el_);
     // Settle exactly once close, so a still sun reports no change and the highlight is reused.
     if (std::fabs(e_az) < 1e-4 && std::fabs(az_.v) < 1e-3) { e_az = 0.0; az_.v = 0.0; }
     if (std::fabs(e_el) < 1e-4 && std::fabs(el_.v) < 1e-3) { e_el = 0.0; el_.v = 0.0; }
-    az_.x = clamp_azimuth(target_az_ + e_az);
-    el_.x = clamp_elevation(target_el_ + e_el);
+    // Targets are inside the limits and a step from rest does not overshoot, so only the
+    // configured clamp is applied again here.
+    az_.x = wraps ? wrap_deg_180(target_az_ + e_az) : clamp_azimuth(target_az_ + e_az);
+    el_.x = std::clamp(target_el_ + e_el, std::min(el_lo_, s_.elevation_min_deg), std::max(el_hi_, s_.elevation_max_deg));
 
     // View yaw: in demo it accelerates to the pan speed over blend_s; in interactive use it glides
     // back home (yaw 0) on a slow spring that starts from the pan's speed.
@@ -400,7 +478,212 @@ const ControlOutput& Controller::update(std::span<const InputEvent> events, int6
     out_.mode = mode_;
     out_.axis = axis_;
     out_.clock_min = mode_ == ControlMode::demo ? demo_clock_min_ : clock_min_;
+    update_preview();
     return out_;
+}
+
+// ---- The scene's survey: knob range, time skipping, the demo's sun ----
+
+bool Controller::clock_shown(double clock_min) const {
+    if (clock_shown_.empty()) return true;
+    const int n = static_cast<int>(clock_shown_.size());
+    double m = std::fmod(clock_min, 1440.0);
+    if (m < 0.0) m += 1440.0;
+    const int i = std::clamp(static_cast<int>(m / 1440.0 * n), 0, n - 1);
+    return clock_shown_[static_cast<size_t>(i)] != 0;
+}
+
+// The scene's range for the hand: the azimuths that show a patch at the elevation dialled in
+// (the smallest arc holding them all, i.e. all but the widest gap), and the elevations that show
+// one at the azimuth dialled in. Configured limits are kept as they are.
+void Controller::refresh_scene_limits() {
+    if (survey_.empty()) return;
+    if (!s_.azimuth_range_given) {
+        const int n = 360;
+        std::vector<bool> on(n);
+        int count = 0;
+        for (int a = 0; a < n; ++a) count += (on[a] = survey_.shown(-180.0 + a, manual_el_)) ? 1 : 0;
+        if (count == 0 || count == n) {
+            az_limit_ = AzLimit::wrap; // nothing to aim for at this height, or every way shows one
+        } else {
+            int best_len = -1, best_end = 0; // the widest gap of unshown azimuths, circularly
+            for (int a = 0; a < n; ++a) {
+                if (on[a] || !on[(a + n - 1) % n]) continue; // a gap starts at a
+                int len = 0;
+                while (!on[(a + len) % n]) ++len;
+                if (len > best_len) { best_len = len; best_end = (a + len) % n; }
+            }
+            az_limit_ = AzLimit::arc;
+            arc_lo_ = -180.0 + best_end;
+            arc_span_ = static_cast<double>(n - best_len - 1);
+        }
+    }
+    if (!s_.elevation_range_given) {
+        double lo = 1e9, hi = -1e9;
+        for (double e = std::ceil(s_.elevation_min_deg); e <= s_.elevation_max_deg; e += 1.0)
+            if (survey_.shown(manual_az_, e)) { lo = std::min(lo, e); hi = std::max(hi, e); }
+        if (lo < hi) { el_lo_ = lo; el_hi_ = hi; }
+        else { el_lo_ = s_.elevation_min_deg; el_hi_ = s_.elevation_max_deg; }
+    }
+}
+
+void Controller::set_light_survey(const LightSurvey& survey) {
+    survey_ = survey;
+    if (survey_.empty()) return;
+    // The real sun of the date, every 2 minutes: does it show a patch?
+    clock_shown_.assign(720, 0);
+    int shown = 0;
+    for (size_t i = 0; i < clock_shown_.size(); ++i) {
+        double az = 0.0, el = 0.0;
+        target_from_clock(static_cast<double>(i) * 2.0 + 1.0, &az, &el);
+        clock_shown_[i] = survey_.shown(az, el) ? 1 : 0;
+        shown += clock_shown_[i];
+    }
+    shown_min_ = shown * 2.0;
+    if (shown == 0) clock_shown_.clear(); // nothing to skip to: the plain day and night
+    refresh_scene_limits();
+    manual_az_ = clamp_azimuth(manual_az_);
+    manual_el_ = clamp_elevation(manual_el_);
+    choose_demo_sun();
+    const KnobRange r = knob_range();
+    if (r.azimuth_wraps)
+        PL_INFO("knob: azimuth turns round (%s)", s_.azimuth_range_given ? "configured" : "every way shows a patch, or none does");
+    else
+        PL_INFO("knob: azimuth %.0f..%.0f (%s), elevation %.0f..%.0f", r.azimuth_lo_deg,
+                wrap_deg_180(r.azimuth_lo_deg + r.azimuth_span_deg), r.from_scene ? "from the scene" : "configured",
+                r.elevation_lo_deg, r.elevation_hi_deg);
+    if (first_frame_) { // nothing shown yet: start where the limits and the demo put the sun
+        if (mode_ == ControlMode::demo) {
+            if (demo_sun_ == DemoSun::showcase) showcase_target(showcase_phase_, &target_az_, &target_el_);
+            else target_from_clock(demo_clock_min_, &target_az_, &target_el_);
+            hold_az_ = target_az_;
+            hold_el_ = target_el_;
+        } else if (axis_ != KnobAxis::time_of_day) {
+            target_az_ = manual_az_;
+            target_el_ = manual_el_;
+        }
+        az_ = {target_az_, 0.0};
+        el_ = {target_el_, 0.0};
+    }
+}
+
+// auto: the real sun if it shows a patch for a good part of the day (4 hours), else the arc.
+void Controller::choose_demo_sun() {
+    constexpr double kRealEnoughMin = 240.0;
+    build_showcase_arc();
+    const bool arc = !arc_az_.empty();
+    DemoSun d = s_.demo_sun;
+    if (d == DemoSun::automatic) d = shown_min_ >= kRealEnoughMin || !arc ? DemoSun::real : DemoSun::showcase;
+    if (d == DemoSun::showcase && !arc) {
+        PL_WARN("demo.sun: no sun direction shows a patch in this room; showing the real sun");
+        d = DemoSun::real;
+    }
+    demo_sun_ = d;
+    char why[160];
+    snprintf(why, sizeof why, "the real sun of %04d-%02d-%02d shows a patch for %.1f h", s_.year, s_.month,
+             s_.day, shown_min_ / 60.0);
+    if (d == DemoSun::real)
+        PL_INFO("demo sun: real (%s%s)", s_.demo_sun == DemoSun::automatic ? "auto: " : "", why);
+    else
+        PL_INFO("demo sun: showcase (%s%s): azimuth %.0f%s%.0f at elevation %.0f",
+                s_.demo_sun == DemoSun::automatic ? "auto: " : "", why, arc_az_.front(),
+                arc_loop_ ? " all the way round from " : " to ", arc_loop_ ? arc_az_.front() : arc_az_.back(),
+                arc_el_);
+}
+
+// The showcase: of each survey row between 10 and 70 degrees high, the longest run of azimuths
+// that shows the patch well (twice the shown bar); the row and run with the most light win.
+void Controller::build_showcase_arc() {
+    arc_az_.clear();
+    arc_loop_ = false;
+    double best = 0.0;
+    const int n = survey_.n_az;
+    for (int e = 0; e < survey_.n_el; ++e) {
+        const double el = survey_.el_min_deg + e * survey_.el_step_deg;
+        if (el < 10.0 || el > 70.0) continue;
+        auto score = [&](int a) { return static_cast<double>(survey_.score[static_cast<size_t>(e) * n + ((a % n) + n) % n]); };
+        auto good = [&](int a) { return score(a) >= 2.0 * kShownFraction; };
+        int all = 0;
+        double total = 0.0;
+        for (int a = 0; a < n; ++a) { all += good(a) ? 1 : 0; total += score(a); }
+        if (all == n) { // every way: round and round
+            if (total > best) {
+                best = total;
+                arc_loop_ = true;
+                arc_el_ = el;
+                arc_az_.clear();
+                for (int a = 0; a < n; ++a) arc_az_.push_back(-180.0 + a * survey_.az_step_deg);
+            }
+            continue;
+        }
+        for (int a = 0; a < n; ++a) {
+            if (!good(a) || good(a - 1)) continue; // runs start after an unshown azimuth
+            double sum = 0.0;
+            int len = 0;
+            while (good(a + len)) sum += score(a + len++);
+            if (len >= 3 && sum > best) {
+                best = sum;
+                arc_loop_ = false;
+                arc_el_ = el;
+                arc_az_.clear();
+                for (int i = 0; i < len; ++i) arc_az_.push_back(wrap_deg_180(-180.0 + (a + i) * survey_.az_step_deg));
+            }
+        }
+    }
+}
+
+// Position along the arc for phase [0, 1): there and back with a cosine (it slows to a stop at the
+// ends), or once round for a loop.
+void Controller::showcase_target(double phase, double* az, double* el) const {
+    *el = arc_el_;
+    if (arc_az_.empty()) { *az = az_.x; return; }
+    const double n = static_cast<double>(arc_az_.size());
+    if (arc_loop_) {
+        *az = wrap_deg_180(arc_az_.front() + 360.0 * phase);
+        return;
+    }
+    const double u = (n - 1.0) * (0.5 - 0.5 * std::cos(2.0 * kPi * phase));
+    const size_t i = std::min(static_cast<size_t>(u), arc_az_.size() - 1);
+    const size_t j = std::min(i + 1, arc_az_.size() - 1);
+    *az = wrap_deg_180(arc_az_[i] + (u - static_cast<double>(i)) * wrap_deg_180(arc_az_[j] - arc_az_[i]));
+}
+
+// The phase whose arc point is nearest (by angle) to (az, el), on the way out.
+double Controller::nearest_showcase_phase(double az, double el) const {
+    double want[3];
+    direction(az, el, want);
+    double best = -2.0, best_p = 0.0;
+    for (int k = 0; k < 200; ++k) {
+        const double p = arc_loop_ ? k / 200.0 : 0.5 * k / 199.0;
+        double a = 0.0, e = 0.0, v[3];
+        showcase_target(p, &a, &e);
+        direction(a, e, v);
+        const double c = v[0] * want[0] + v[1] * want[1] + v[2] * want[2];
+        if (c > best) { best = c; best_p = p; }
+    }
+    return best_p;
+}
+
+// In demo, while the shown sun lights nothing: the next sun that will (the real day's next
+// shown minute, or the showcase arc's current point).
+void Controller::update_preview() {
+    out_.has_preview = false;
+    if (mode_ != ControlMode::demo || survey_.empty()) return;
+    double az = target_az_, el = target_el_;
+    if (demo_sun_ == DemoSun::real) {
+        if (clock_shown_.empty()) return;
+        double m = demo_clock_min_;
+        int i = 0;
+        for (; i < 720 && !clock_shown(m); ++i) m += 2.0;
+        if (i == 720) return;
+        target_from_clock(std::fmod(m, 1440.0), &az, &el);
+    } else {
+        showcase_target(showcase_phase_, &az, &el);
+    }
+    out_.has_preview = true;
+    out_.preview_light.type = LightType::sun;
+    out_.preview_light.azimuth_deg = az;
+    out_.preview_light.elevation_deg = el;
 }
 
 } // namespace pl

@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
+#include "control/light_survey.h"
+#include "control/view_follow.h"
 #include "input/input_event.h"
 #include "scene/scene.h"
 
@@ -20,6 +23,13 @@ const char* control_mode_name(ControlMode mode); // "interactive", "demo" (the t
 // Parses the names above; false for anything else.
 bool parse_knob_axis(const char* name, KnobAxis* out);
 
+// Which sun the demo shows (docs/control.md, "The demo's sun"): the real one of the booth's date
+// and place (hours without a patch passed quickly), an arc through the windows chosen from the
+// scene, or (auto) real when the real sun shows a patch long enough, else the arc.
+enum class DemoSun { automatic, real, showcase };
+const char* demo_sun_name(DemoSun d); // "auto", "real", "showcase"
+bool parse_demo_sun(const std::string& name, DemoSun* out);
+
 // Everything the controller is tuned by. The config file's [knob], [demo] and [location]
 // tables fill it (app/config.h); the defaults here are the documented defaults.
 struct ControlSettings {
@@ -34,6 +44,10 @@ struct ControlSettings {
     double azimuth_max_deg = 180.0;
     double elevation_min_deg = -5.0;
     double elevation_max_deg = 85.0;
+    // The config named azimuth_wrap or an azimuth limit (elevation limit): those win. Otherwise
+    // set_light_survey() takes the range from the scene: the directions that show a patch.
+    bool azimuth_range_given = false;
+    bool elevation_range_given = false;
     // Easing: a critically damped spring that covers 95% of a step in ease_time_s.
     double ease_time_s = 0.12;
 
@@ -44,6 +58,7 @@ struct ControlSettings {
     double demo_pan_deg_per_s = 3.0;  // view yaw speed in demo
     double demo_blend_s = 2.0;        // ease into the day cycle / out of the pan over this long
     bool start_in_demo = false;
+    DemoSun demo_sun = DemoSun::automatic;
 
     // Where and when the booth is, for time_of_day and the demo's day cycle.
     double latitude_deg = 48.137;     // Munich
@@ -53,6 +68,10 @@ struct ControlSettings {
     double start_clock_min = 12.0 * 60.0; // local clock at start, minutes after midnight
     bool refraction = true;           // apparent (true) or geometric elevation
     double north_azimuth_deg = 0.0;   // the scene phi of true north
+
+    ViewSettings view;                // [view]: the camera (view_follow.h), run beside the controller
+
+    bool operator==(const ControlSettings&) const = default;
 };
 
 // Checks ranges and consistency; false with one line naming the field on the first problem.
@@ -78,6 +97,18 @@ struct ControlOutput {
     int64_t device_lost = 0, device_connected = 0;
     bool device_present = true;       // false after `lost` until the next `connected`
     int64_t demo_entries = 0, takeovers = 0;
+    // Demo: where the light will show next while nothing is lit now (the camera turns there).
+    bool has_preview = false;
+    Light preview_light;
+};
+
+// The limits the knob works within (what set_light_survey() chose, or the configured ones).
+struct KnobRange {
+    bool azimuth_wraps = true;        // turns round for ever
+    double azimuth_lo_deg = -180.0;   // else the sun stays on the arc from lo going clockwise
+    double azimuth_span_deg = 360.0;  //   over span degrees, and stops at its ends
+    double elevation_lo_deg = -5.0, elevation_hi_deg = 85.0;
+    bool from_scene = false;          // the azimuth range came from the scene's survey
 };
 
 class Controller {
@@ -93,8 +124,16 @@ public:
     // Enter demo now (as `--demo` does at start, or a debug key).
     void enter_demo(int64_t now_ns);
 
+    // The scene's survey (light_survey.h; from survey_scene()): it gives the knob its default
+    // range, lets time_of_day skip the hours without a patch, and resolves demo.sun. Call it
+    // before the first update() (and again after a scene reload). An empty survey changes nothing.
+    void set_light_survey(const LightSurvey& survey);
+
     const ControlOutput& output() const { return out_; }
     const ControlSettings& settings() const { return s_; }
+    KnobRange knob_range() const;
+    DemoSun demo_sun() const { return demo_sun_; } // real or showcase once resolved
+    double shown_minutes() const { return shown_min_; } // of the date, the real sun's patch shows
 
 private:
     struct Spring { double x = 0.0, v = 0.0; };
@@ -105,9 +144,17 @@ private:
     void target_from_clock(double clock_min, double* az, double* el) const;
     double nearest_clock_min(double az, double el) const;
     void advance_demo(double dt);
+    void advance_real_clock(double dt);
     void ease(double dt);
     double clamp_azimuth(double az) const;
     double clamp_elevation(double el) const;
+    void refresh_scene_limits();
+    bool clock_shown(double clock_min) const;
+    void choose_demo_sun();
+    void build_showcase_arc();
+    void showcase_target(double phase, double* az, double* el) const;
+    double nearest_showcase_phase(double az, double el) const;
+    void update_preview();
 
     ControlSettings s_;
     ControlOutput out_;
@@ -127,6 +174,20 @@ private:
 
     // Button: a click (press then release without a long press) toggles the axis.
     bool pressed_ = false, long_seen_ = false, press_woke_ = false;
+
+    // The scene's survey and what came of it.
+    enum class AzLimit { wrap, clamp, arc };
+    LightSurvey survey_;
+    AzLimit az_limit_ = AzLimit::wrap;
+    double arc_lo_ = -180.0, arc_span_ = 360.0;  // AzLimit::arc
+    double el_lo_ = -5.0, el_hi_ = 85.0;         // the elevation knob's limits in use
+    std::vector<unsigned char> clock_shown_;     // per 2 min of the date: the real sun shows a patch
+    double shown_min_ = 0.0;
+    DemoSun demo_sun_ = DemoSun::real;
+    std::vector<double> arc_az_;                 // showcase: sun azimuths along the arc
+    double arc_el_ = 30.0;                       //   at this elevation
+    bool arc_loop_ = false;                      //   all the way round (else there and back)
+    double showcase_phase_ = 0.0;                // [0, 1) of one period (demo.day_length_s)
 
     Spring az_, el_;
     Spring yaw_;                      // view yaw and its speed (deg/s)
