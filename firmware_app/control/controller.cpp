@@ -360,9 +360,9 @@ void Controller::consume(const InputEvent& e, int64_t now_ns) {
 
 // The real day's clock. A whole day takes demo_day_length_s; the night part runs night_speedup
 // times faster. With the scene's survey "night" is every minute without a patch, and it runs fast
-// enough to take at most kDarkShare of the cycle.
+// enough to take at most kDarkShare of the cycle (1.2 s of the default 60).
 void Controller::advance_real_clock(double dt) {
-    constexpr double kDarkShare = 0.05;
+    constexpr double kDarkShare = 0.02;
     double k = s_.demo_night_speedup, bright = daylight_min_;
     if (shown_min_ > 0.0) {
         bright = shown_min_;
@@ -554,6 +554,9 @@ void Controller::set_light_survey(const LightSurvey& survey) {
                 r.elevation_lo_deg, r.elevation_hi_deg);
     if (first_frame_) { // nothing shown yet: start where the limits and the demo put the sun
         if (mode_ == ControlMode::demo) {
+            // A demo started by --demo begins where the light shows (its first shown minute).
+            for (int i = 0; i < 720 && demo_sun_ == DemoSun::real && !clock_shown(demo_clock_min_); ++i)
+                demo_clock_min_ = std::fmod(demo_clock_min_ + 2.0, 1440.0);
             if (demo_sun_ == DemoSun::showcase) showcase_target(showcase_phase_, &target_az_, &target_el_);
             else target_from_clock(demo_clock_min_, &target_az_, &target_el_);
             hold_az_ = target_az_;
@@ -567,9 +570,9 @@ void Controller::set_light_survey(const LightSurvey& survey) {
     }
 }
 
-// auto: the real sun if it shows a patch for a good part of the day (4 hours), else the arc.
+// auto: the real sun if it shows a patch for a good part of the day (5 hours), else the arc.
 void Controller::choose_demo_sun() {
-    constexpr double kRealEnoughMin = 240.0;
+    constexpr double kRealEnoughMin = 300.0;
     build_showcase_arc();
     const bool arc = !arc_az_.empty();
     DemoSun d = s_.demo_sun;

@@ -83,9 +83,9 @@ std::optional<ViewAim> ViewFollower::choose(const ViewInput& in) {
 }
 
 // One exact critically damped step toward `goal`, then the speed cap.
-void ViewFollower::ease_to(const ViewAim& goal, double dt) {
+void ViewFollower::ease_to(const ViewAim& goal, double dt, double speed_factor) {
     const double w = kNinetyFivePercentOmegaT / s_.ease_time_s;
-    const double vmax = s_.max_speed_deg_s;
+    const double vmax = s_.max_speed_deg_s * speed_factor;
     auto step = [&](Spring& sp, double target, bool wraps) {
         const double err = wraps ? wrap_deg_180(sp.x - target) : sp.x - target;
         const double a = sp.v + w * err;
@@ -140,7 +140,9 @@ ViewAim ViewFollower::update(const ViewInput& in) {
         return aim();
     }
     if (goal) {
-        ease_to(*goal, dt);
+        // Nothing lit yet, heading for where the light will come in: twice as fast, since
+        // there is nothing on screen to lose.
+        ease_to(*goal, dt, window_ < 0 ? 2.0 : 1.0);
     } else if (in.demo) {
         tour(in.tour_deg_per_s, dt);
     } else { // nothing lit under the knob: come to rest where the camera is

@@ -16,7 +16,7 @@ bool parse_view_follow(const std::string& name, ViewFollow* out);
 struct ViewSettings {
     ViewFollow follow = ViewFollow::patch;
     double ease_time_s = 1.5;        // the camera covers 95% of a step in this time
-    double max_speed_deg_s = 40.0;   // cap on the camera's yaw and pitch speed
+    double max_speed_deg_s = 45.0;   // cap on the camera's yaw and pitch speed (x2 toward light to come)
     double max_pitch_deg = 55.0;     // cap on |pitch| (the panorama's own limit also applies)
     double switch_ratio = 0.5;       // leave the followed window's patch when it weighs less than
                                      // this share of the heaviest one (hysteresis: no ping-pong)
@@ -57,7 +57,7 @@ public:
 private:
     struct Spring { double x = 0.0, v = 0.0; };
     std::optional<ViewAim> choose(const ViewInput& in);
-    void ease_to(const ViewAim& goal, double dt);
+    void ease_to(const ViewAim& goal, double dt, double speed_factor = 1.0);
     void tour(double speed, double dt);
     double clamp_pitch(double p) const;
 

@@ -3,8 +3,10 @@
 if(NOT TARGET pl_control)
   return()
 endif()
-add_executable(test_control test_solar.cpp test_controller.cpp test_demo.cpp)
+add_executable(test_control test_solar.cpp test_controller.cpp test_demo.cpp test_showcase.cpp)
 target_link_libraries(test_control PRIVATE pl_control pl_warnings GTest::gtest_main)
+target_compile_definitions(test_control PRIVATE
+  PANOLIGHT_BUNDLED_SCENE="${CMAKE_SOURCE_DIR}/content/brick_room/scene.toml")
 gtest_discover_tests(test_control PROPERTIES LABELS unit)
 
 # Benchmark: per-frame controller cost (not a test; one quick smoke run is labelled bench-quick).
