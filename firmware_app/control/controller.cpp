@@ -543,6 +543,7 @@ void Controller::set_light_survey(const LightSurvey& survey) {
     if (shown == 0) clock_shown_.clear(); // nothing to skip to: the plain day and night
     refresh_scene_limits();
     manual_az_ = clamp_azimuth(manual_az_);
+    refresh_scene_limits(); // the elevation range at the azimuth the hand now starts from
     manual_el_ = clamp_elevation(manual_el_);
     choose_demo_sun();
     const KnobRange r = knob_range();
@@ -567,6 +568,10 @@ void Controller::set_light_survey(const LightSurvey& survey) {
         }
         az_ = {target_az_, 0.0};
         el_ = {target_el_, 0.0};
+        out_.light.azimuth_deg = az_.x;
+        out_.light.elevation_deg = el_.x;
+        out_.target_azimuth_deg = target_az_;
+        out_.target_elevation_deg = target_el_;
     }
 }
 

@@ -20,3 +20,28 @@ endforeach()
 add_test(NAME sim_log_level
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_log_level.sh $<TARGET_FILE:panolight> ${CMAKE_CURRENT_BINARY_DIR}/log_level)
 set_tests_properties(sim_log_level PROPERTIES LABELS sim TIMEOUT 120)
+
+# The showcase targets (issue 11; check_showcase.py): with no config, a 60 s demo on the fixed
+# 30 Hz clock shows the patch (>= 0.5% of the pixels visibly brighter than `render --no-light`
+# of the traced view) in >= 90% of its seconds, a knob sweep (a detent every 0.25 s) in >= 80%;
+# on the bundled rooms and on generated rooms with a window in each wall or the ceiling, both
+# projections. 320x180 keeps each run to a minute or two of CPU (label `showcase`).
+set(PL_SHOWCASE_ROOMS bundled_cyl bundled_equirect)
+foreach(w north east south west ceiling)
+  list(APPEND PL_SHOWCASE_ROOMS ${w}_cyl ${w}_equirect)
+endforeach()
+foreach(room ${PL_SHOWCASE_ROOMS})
+  foreach(mode demo sweep)
+    add_test(NAME showcase_${mode}_${room}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_showcase.py $<TARGET_FILE:panolight> ${room} ${mode}
+              ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180)
+    set_tests_properties(showcase_${mode}_${room} PROPERTIES LABELS "sim;showcase" TIMEOUT 900)
+  endforeach()
+endforeach()
+# A visitor's first detent takes over the demo without a jump of the view (20 s, trace only).
+foreach(room bundled_cyl bundled_equirect)
+  add_test(NAME showcase_takeover_${room}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_showcase.py $<TARGET_FILE:panolight> ${room} takeover
+            ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180 --seconds 20)
+  set_tests_properties(showcase_takeover_${room} PROPERTIES LABELS "sim;showcase" TIMEOUT 600)
+endforeach()

@@ -6,6 +6,8 @@ compared with `panolight render --no-light` of the view the trace names. A secon
 channel) than the unlit view.
   demo:  --demo, no input: at least 90% of the seconds
   sweep: a mock knob, one detent every 0.25 s for 60 s in the default axis: at least 80%
+  takeover: --demo, then the knob from 10 s on: the first detent takes over without a jump of
+            the view or the sun (trace only, 20 s)
 Also checked on each judged frame: the trace's lit_screen_fraction against the measured one, and
 on two frames that `render --view YAW,PITCH,FOV --sun AZ,EL` of the traced numbers is the run's
 frame, byte for byte.
@@ -24,7 +26,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import showcase_rooms  # noqa: E402
 
 HZ = 30
-TARGET = {"demo": 0.90, "sweep": 0.80}
+TARGET = {"demo": 0.90, "sweep": 0.80, "takeover": 0.0}
 VISIBLE = 12        # a pixel is lit when some channel is this much brighter than the unlit view
 ON_SCREEN = 0.005   # a second counts when this fraction of the pixels is lit
 
@@ -41,11 +43,34 @@ def sh(cmd):
     return p
 
 
-def sweep_script(path, seconds):
+def sweep_script(path, seconds, start=0.25):
     with open(path, "w") as f:
         f.write("# one detent every 0.25 s\n")
-        for i in range(1, int(seconds * 4) + 1):
-            f.write("%.2f turn 1\n" % (i * 0.25))
+        t = start
+        while t <= seconds + 1e-9:
+            f.write("%.2f turn 1\n" % t)
+            t += 0.25
+
+
+def angle_step(rows, key):
+    return max(abs((b[key] - a[key] + 180) % 360 - 180) for a, b in zip(rows, rows[1:]))
+
+
+def check_takeover(rows):
+    first = next(i for i, r in enumerate(rows) if r["mode"] == "interactive")
+    if any(r["mode"] != "demo" for r in rows[:first]) or abs(rows[first]["t"] - 10.0) > 0.05:
+        fail("the demo did not run until the first detent at 10 s (takeover at %.3f s)" % rows[first]["t"])
+    around = rows[first - 30:first + 60]
+    for key, limit in (("view_yaw_deg", 45.0 / HZ + 0.01), ("view_pitch_deg", 45.0 / HZ + 0.01),
+                       ("sun_azimuth_deg", 3.0), ("sun_elevation_deg", 3.0)):
+        step = angle_step(around, key)
+        print("takeover: largest %s step %.3f (limit %.3f)" % (key, step, limit))
+        if step > limit:
+            fail("%s jumps %.3f deg in one frame around the takeover" % (key, step))
+    lit = sum(1 for r in around if r["lit_screen_fraction"] >= 0.005)
+    if lit < len(around) * 0.9:
+        fail("the light left the screen around the takeover (%d of %d frames lit)" % (lit, len(around)))
+    print("ok")
 
 
 def load(path):
@@ -78,6 +103,10 @@ def main():
            "--clock", "fixed:%d" % HZ, "--frames", str(a.seconds * HZ), "--trace", trace, "--headless-out", frames_dir]
     if a.mode == "demo":
         cmd += ["--demo", "--input", "none"]
+    elif a.mode == "takeover":
+        script = os.path.join(out, "takeover.txt")
+        sweep_script(script, a.seconds, start=10.0)
+        cmd += ["--demo", "--input", "mock:" + script]
     else:
         script = os.path.join(out, "sweep.txt")
         sweep_script(script, a.seconds)
@@ -89,6 +118,8 @@ def main():
     rows = [json.loads(l) for l in open(trace)]
     if len(rows) != a.seconds * HZ:
         fail("expected %d trace lines, got %d" % (a.seconds * HZ, len(rows)))
+    if a.mode == "takeover":
+        return check_takeover(rows)
     judged = [rows[s * HZ] for s in range(a.seconds)]
     w, h = a.size.split("x")
 

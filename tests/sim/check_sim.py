@@ -71,8 +71,8 @@ def lit_mask(with_sun, without_sun):
 def check_patch(panolight, out, shot, row, view=VIEW):
     """The run's screenshot shows the patch where `panolight render` puts it for the traced sun,
     and the patch is really there (lit pixels against the photo alone)."""
-    sun = "%.4f,%.4f" % (row["sun_azimuth_deg"], row["sun_elevation_deg"])
-    view = "%g,%g,%g" % (row["view_yaw_deg"], view[1], view[2])
+    sun = "%.6f,%.6f" % (row["sun_azimuth_deg"], row["sun_elevation_deg"])
+    view = "%.6f,%.6f,%.6f" % (row["view_yaw_deg"], row["view_pitch_deg"], row["view_fov_deg"])
     ref = os.path.join(out, os.path.basename(shot) + ".ref.png")
     bare = os.path.join(out, os.path.basename(shot) + ".bare.png")
     common = [panolight, "render", "--scene", SCENE, "--view", view, "--size", "%dx%d" % SIZE]
@@ -181,12 +181,13 @@ def scenario_time_of_day(pl, out):
     peak = max(els)
     if not (60.0 < peak < 67.0):
         fail("peak elevation %.2f, expected about 65 (48.1 N at the June solstice)" % peak)
-    if not (els[-1] < 0.0):
-        fail("at 23:00 the sun should be down again (%.2f)" % els[-1])
-    ups = sum(1 for a, b in zip(els, els[1:]) if a < 0 <= b)
-    downs = sum(1 for a, b in zip(els, els[1:]) if a >= 0 > b)
-    if ups != 1 or downs != 1:
-        fail("expected one sunrise and one sunset, got %d and %d" % (ups, downs))
+    # The hours without a patch (night, the sun behind the south window's wall) are skipped:
+    # once the knob has turned, the sun only stands where it lights the room.
+    after = [r for r in rows if r["t"] >= 0.3]
+    if any(r["sun_elevation_deg"] <= 0.0 for r in after):
+        fail("the time axis showed a sun below the horizon after the first detents (night not skipped)")
+    if any(abs(r["sun_azimuth_deg"]) < 90.0 for r in after):
+        fail("the time axis showed a sun behind the window wall (|azimuth| < 90)")
     if rows[-1]["detents"] != 80:
         fail("detents %d, expected 80" % rows[-1]["detents"])
 
