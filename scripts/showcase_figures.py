@@ -44,7 +44,7 @@ def demo_run(pl, out, room):
     return d, rows, (choice[0].split("info: ", 1)[-1].strip() if choice else "")
 
 
-def contact_sheet(d, rows, path, every=5, cols=4, thumb=(240, 135)):
+def contact_sheet(d, rows, path, every=5, cols=4, thumb=(320, 180)):
     secs = list(range(0, 60, every))
     rows_n = (len(secs) + cols - 1) // cols
     sheet = Image.new("RGB", (cols * thumb[0], rows_n * (thumb[1] + 16)), (20, 20, 20))
@@ -54,7 +54,7 @@ def contact_sheet(d, rows, path, every=5, cols=4, thumb=(240, 135)):
         img = Image.open(os.path.join(d, "frames", "frame_%06d.png" % r["frame"])).convert("RGB").resize(thumb)
         x, y = (k % cols) * thumb[0], (k // cols) * (thumb[1] + 16)
         sheet.paste(img, (x, y + 16))
-        draw.text((x + 4, y + 2), "t=%2ds  sun %4.0f/%3.0f  view %4.0f/%3.0f  lit %.1f%%" %
+        draw.text((x + 4, y + 2), "t=%d s   sun az %.0f el %.0f   view %.0f/%.0f   lit %.1f%%" %
                   (s, r["sun_azimuth_deg"], r["sun_elevation_deg"], r["view_yaw_deg"], r["view_pitch_deg"],
                    100 * r["lit_screen_fraction"]), fill=(235, 235, 235))
     sheet.save(path)
