@@ -311,3 +311,41 @@ TEST(Config, TheLoadedSettingsDriveAController) {
 
 } // namespace
 } // namespace pl
+
+namespace pl {
+namespace {
+
+// [view], demo.sun and the knob range's "named limits win over the scene" (issue 11).
+TEST(ConfigShowcase, ViewDemoSunAndKnobRange) {
+    Result r = parse("");
+    ASSERT_TRUE(r.ok) << joined(r.errors);
+    EXPECT_EQ(r.config.control.view.follow, ViewFollow::patch);
+    EXPECT_EQ(r.config.control.demo_sun, DemoSun::automatic);
+    EXPECT_FALSE(r.config.control.azimuth_range_given); // the scene's range
+    EXPECT_FALSE(r.config.control.elevation_range_given);
+    r = parse("[view]\nfollow = \"fixed\"\nmax_pitch_deg = 30\n[demo]\nsun = \"showcase\"\n"
+              "[knob]\nazimuth_min_deg = -60\nazimuth_max_deg = 60\n");
+    ASSERT_TRUE(r.ok) << joined(r.errors);
+    EXPECT_EQ(r.config.control.view.follow, ViewFollow::fixed);
+    EXPECT_DOUBLE_EQ(r.config.control.view.max_pitch_deg, 30.0);
+    EXPECT_EQ(r.config.control.demo_sun, DemoSun::showcase);
+    EXPECT_TRUE(r.config.control.azimuth_range_given);
+    EXPECT_FALSE(r.config.control.azimuth_wrap); // limits alone clamp
+    EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
+    r = parse("[knob]\nazimuth_wrap = true\n");
+    EXPECT_TRUE(r.config.control.azimuth_range_given);
+    EXPECT_TRUE(r.config.control.azimuth_wrap);
+    r = parse("[view]\nfollow = \"sun\"\nmax_speed_deg_per_s = 0\n[demo]\nsun = \"fake\"\n");
+    ASSERT_FALSE(r.ok);
+    ASSERT_EQ(r.errors.size(), 3u) << joined(r.errors);
+    EXPECT_NE(r.errors[0].find("t.toml:2: key 'view.follow': must be one of \"patch\", \"pan\", \"fixed\""),
+              std::string::npos) << r.errors[0];
+    EXPECT_NE(r.errors[1].find("t.toml:3: key 'view.max_speed_deg_per_s'"), std::string::npos) << r.errors[1];
+    EXPECT_NE(r.errors[2].find("t.toml:5: key 'demo.sun'"), std::string::npos) << r.errors[2];
+    r = parse("[view]\nspeed = 3\n");
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(joined(r.errors).find("key 'view.speed': unknown key"), std::string::npos) << joined(r.errors);
+}
+
+} // namespace
+} // namespace pl
