@@ -87,7 +87,7 @@ TEST(ViewFollow, StartsOnThePatchEasesWithoutOvershootAndHoldsStill) {
     EXPECT_DOUBLE_EQ(a.yaw_deg, 100.0);   // the first picture already looks at it
     EXPECT_DOUBLE_EQ(a.pitch_deg, -20.0); // pitch held inside the panorama
     g = {group_at(0, -150.0, 10.0, 1.0)}; // the patch jumps 110 degrees round (through 180)
-    double max_step = 0.0, passed = 0.0;
+    double max_step = 0.0;
     ViewAim prev = a;
     for (int i = 0; i < 300; ++i) {
         a = f.update(frame_input(dt, g));
@@ -95,7 +95,6 @@ TEST(ViewFollow, StartsOnThePatchEasesWithoutOvershootAndHoldsStill) {
         // never beyond the target: the distance left only shrinks
         const double left = std::fabs(wrap_deg_180(a.yaw_deg - -150.0));
         EXPECT_LE(left, std::fabs(wrap_deg_180(prev.yaw_deg - -150.0)) + 1e-9) << i;
-        passed = std::max(passed, 0.0);
         prev = a;
     }
     EXPECT_LE(max_step, ViewSettings{}.max_speed_deg_s * dt + 1e-9);
