@@ -28,8 +28,8 @@ struct PanoQuad {
 
 // The lit region on one face through one window.
 struct HighlightPiece {
-    Face face;
-    int window;                        // index into Scene::windows
+    Face face{};
+    int window = 0;                    // index into Scene::windows
     std::vector<glm::dvec3> polygon;   // convex lit polygon in room coordinates (on the face)
     std::vector<PanoQuad> quads;       // its tessellation, split at the seam, inside the image
 };
