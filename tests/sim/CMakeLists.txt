@@ -35,7 +35,13 @@ foreach(room ${PL_SHOWCASE_ROOMS})
     add_test(NAME showcase_${mode}_${room}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_showcase.py $<TARGET_FILE:panolight> ${room} ${mode}
               ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180)
-    set_tests_properties(showcase_${mode}_${room} PROPERTIES LABELS "sim;showcase" TIMEOUT 900)
+    # The sanitizer stages run one room (label showcase-core): the follower and the survey are
+    # the same code in every room, and the other 25 would cost the sanitizer stages ~30 min.
+    set(labels "sim;showcase")
+    if(room STREQUAL "bundled_cyl")
+      set(labels "sim;showcase-core")
+    endif()
+    set_tests_properties(showcase_${mode}_${room} PROPERTIES LABELS "${labels}" TIMEOUT 900)
   endforeach()
 endforeach()
 # A visitor's first detent takes over the demo without a jump of the view (20 s, trace only).
@@ -43,5 +49,9 @@ foreach(room bundled_cyl bundled_equirect)
   add_test(NAME showcase_takeover_${room}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_showcase.py $<TARGET_FILE:panolight> ${room} takeover
             ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180 --seconds 20)
-  set_tests_properties(showcase_takeover_${room} PROPERTIES LABELS "sim;showcase" TIMEOUT 600)
+  set(labels "sim;showcase")
+  if(room STREQUAL "bundled_cyl")
+    set(labels "sim;showcase-core")
+  endif()
+  set_tests_properties(showcase_takeover_${room} PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()
