@@ -237,6 +237,10 @@ void showcase_scene(Showcase* sc, const Scene& scene, const Config& config, cons
     sc->aspect = static_cast<double>(w) / std::max(h, 1);
     sc->frame = view_frame_for(sc->pano, o.fov_deg, sc->aspect);
     sc->follower.reconfigure(config.control.view, sc->frame, ViewAim{o.yaw_deg, o.pitch_deg});
+    // A --pitch/--fov the panorama cannot show is drawn clamped: say what is drawn instead.
+    const Camera asked{o.yaw_deg, o.pitch_deg, o.fov_deg};
+    if (const std::string note = describe_view_clamp(asked, clamp_camera(sc->pano, asked, sc->aspect)); !note.empty())
+        PL_INFO("run: the view is clamped to the panorama's vertical extent: %s (trace: view_pitch_deg)", note.c_str());
     const int64_t t0 = monotonic_now_ns();
     const LightSurvey survey = survey_scene(scene, sc->frame, config.control.view.max_pitch_deg);
     PL_INFO("scene survey: %d sun directions in %.0f ms (view pitch %.1f..%.1f, fov %.1f), follow = %s",
