@@ -30,6 +30,7 @@ struct InputConfig {
     int long_press_ms = 800;       // a press held this long also sends long_press
     int reopen_interval_ms = 250;  // a lost device is looked for this often
     bool grab = true;              // evdev: EVIOCGRAB so nothing else reacts to the knob
+    bool operator==(const InputConfig&) const = default; // a reload reopens the input when any differs
 };
 
 struct LogConfig {

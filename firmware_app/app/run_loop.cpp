@@ -155,11 +155,6 @@ std::string input_error(const Config& config, const std::string& error) {
     return toml_key_where(config.path, config.input.spec_key) + ": " + error;
 }
 
-bool same_input(const InputConfig& a, const InputConfig& b) {
-    return a.spec == b.spec && a.long_press_ms == b.long_press_ms && a.reopen_interval_ms == b.reopen_interval_ms &&
-           a.grab == b.grab;
-}
-
 // The display keys need a new display (a restart): a reload names each one that changed and
 // keeps the running value.
 void keep_display(const DisplayConfig& running, const Config& fresh_config, DisplayConfig* fresh) {
@@ -440,7 +435,7 @@ int run_player(const RunOptions& o) {
                     }
                     if (config_changed) {
                         const int64_t t_now = run_now();
-                        if (!same_input(fresh.input, config.input)) {
+                        if (fresh.input != config.input) {
                             // Close first: a gpio line or a grabbed evdev device is held by one
                             // opener only. If the new spec fails, the old one is opened again.
                             inputs.backends.clear();
