@@ -143,11 +143,19 @@ bool ViewPass::draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame
     return true;
 }
 
-bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb,
+bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, const Camera& camera, unsigned fb,
                     int width, int height, const LightLayer* light_in, const CompositeOptions& composite,
                     std::string* error) {
     const LightLayer* light = light_in && !light_in->empty() && light_in->texture ? light_in : nullptr;
-    const CameraRays rays = camera_rays(camera, double(width) / double(height));
+    // The mesh and both shaders work in the image's own frame (panorama.yaw_deg, as in
+    // direction_to_uv): the camera's rays are turned into it once here, and the frame they are
+    // drawn with has no yaw left, so nothing downstream turns them a second time.
+    CameraRays rays = camera_rays(camera, double(width) / double(height));
+    rays.forward = rotate_azimuth(rays.forward, -frame_in.yaw_deg);
+    rays.right = rotate_azimuth(rays.right, -frame_in.yaw_deg);
+    rays.up = rotate_azimuth(rays.up, -frame_in.yaw_deg);
+    PanoramaFrame frame = frame_in;
+    frame.yaw_deg = 0.0;
     const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
     const GlProgram* plain = program("");
     const GlProgram* lit = light ? program(light_defines(light, composite)) : nullptr;

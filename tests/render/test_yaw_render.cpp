@@ -34,6 +34,7 @@ TEST(YawRender, RolledPanoramaWithItsYawShowsTheSameView) {
 }
 
 TEST(YawRender, TurnedLightMapsMatchTheOracle) {
+    gl_display(); // a context of its own: CTest runs each test alone
     static LightmapPass pass;
     std::string error;
     ASSERT_TRUE(pass.init(query_gl_caps(), &error)) << error;
