@@ -100,10 +100,13 @@ bool LightmapPass::ensure_capacity(int width, int height, std::string* error) {
                  " is outside this GPU's texture limit of " + std::to_string(caps_.max_texture_size);
         return false;
     }
-    if (layer_.texture && width <= layer_.tex_width && height <= layer_.tex_height) return true;
-    // Grows only (in steps of 64, up to the whole map): a moving patch does not reallocate.
-    const int w = std::min(std::max((width + 63) / 64 * 64, layer_.tex_width), caps_.max_texture_size);
-    const int h = std::min(std::max((height + 63) / 64 * 64, layer_.tex_height), caps_.max_texture_size);
+    // The size is the lit rectangle's, rounded up to 64: a function of this light alone, never of
+    // the maps drawn before. The composite's light-map coordinates divide by it, so a frame of
+    // `panolight run` and `panolight render` of the same view and sun round alike, to the bit
+    // (docs/trace.md); a moving patch reallocates only when it crosses a multiple of 64.
+    const int w = std::min((width + 63) / 64 * 64, caps_.max_texture_size);
+    const int h = std::min((height + 63) / 64 * 64, caps_.max_texture_size);
+    if (layer_.texture && w == layer_.tex_width && h == layer_.tex_height) return true;
     if (!layer_.texture) glGenTextures(1, &layer_.texture);
     glBindTexture(GL_TEXTURE_2D, layer_.texture);
     // One channel where it can be rendered to (GLES 3's R8): the composite reads only red.
