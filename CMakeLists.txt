@@ -112,12 +112,8 @@ if(PANOLIGHT_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Logging is used by every layer.
-add_library(pl_log STATIC firmware_app/app/log.cpp)
-target_link_libraries(pl_log PRIVATE pl_warnings)
-
 # Libraries, in data-flow order. Each folder owns its CMakeLists.txt.
-foreach(dir firmware_app/geometry firmware_app/control platform/input platform/display
+foreach(dir base firmware_app/scene firmware_app/geometry firmware_app/control platform/input platform/display
             firmware_app/render firmware_app/app firmware_app platform/deploy)
   add_subdirectory(${dir})
 endforeach()

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 #include "app/command.h"
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 #include "app/command.h"
 #include "app/config.h"
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 namespace {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 #include "app/command.h"
-#include "app/log.h"
+#include "base/log.h"
 #include "geometry/fit.h"
 #include "render/image_load.h"
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 #include "app/command.h"
-#include "app/log.h"
+#include "base/log.h"
 #include "display/display.h"
 #include "render/lightmap_pass.h"
 #include "render/renderer.h"

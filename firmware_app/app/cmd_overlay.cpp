@@ -9,7 +9,7 @@
 #include <string>
 #include "app/command.h"
 #include "app/config.h" // error_at_key
-#include "app/log.h"
+#include "base/log.h"
 #include "geometry/overlay.h"
 #include "render/image_load.h"
 #include "render/renderer.h" // parse_size

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 #include "app/command.h"
-#include "app/log.h"
+#include "base/log.h"
 #include "geometry/highlight.h"
 #include "scene/scene.h"
 

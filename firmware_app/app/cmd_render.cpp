@@ -10,7 +10,7 @@
 #include <string>
 #include "app/command.h"
 #include "app/config.h" // error_at_key
-#include "app/log.h"
+#include "base/log.h"
 #include "display/display.h"
 #include "geometry/overlay.h"
 #include "render/renderer.h"

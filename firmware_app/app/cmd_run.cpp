@@ -5,7 +5,7 @@
 #include <filesystem>
 #include "app/command.h"
 #include "app/config.h"
-#include "app/log.h"
+#include "base/log.h"
 #include "app/run_loop.h"
 #include "render/renderer.h" // parse_size
 

@@ -1,7 +1,7 @@
 // config.cpp: reads panolight.toml with toml++ and checks every key against a fixed schema,
 // collecting all problems with their source lines instead of stopping at the first one.
 #include "app/config.h"
-#include "app/log.h" // one_line
+#include "base/log.h" // one_line
 
 #include <sys/stat.h>
 #include <algorithm>

@@ -2,7 +2,7 @@
 #include "app/frame_renderer.h"
 #include <GLES2/gl2.h>
 #include <chrono>
-#include "app/log.h"
+#include "base/log.h"
 #include "render/renderer.h"
 
 namespace pl {

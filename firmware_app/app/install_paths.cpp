@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 

@@ -18,7 +18,7 @@
 
 #include "app/frame_renderer.h"
 #include "app/install_paths.h"
-#include "app/log.h"
+#include "base/log.h"
 #include "app/trace.h"
 #include "control/controller.h"
 #include "control/scene_light.h"

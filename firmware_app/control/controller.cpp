@@ -7,13 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include "app/log.h"
+#include "base/light.h"
+#include "base/log.h"
+#include "base/units.h"
 #include "control/solar.h"
 
 namespace pl {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Critically damped step response (1 + w) e^-w falls to 5% at w = 4.7439.
 constexpr double kNinetyFivePercentOmegaT = 4.743864518390578;
 
@@ -23,14 +24,6 @@ double smoothstep01(double x) {
 }
 
 bool finite(double x) { return std::isfinite(x); }
-
-// Unit vector toward (scene azimuth, elevation), same convention as scene.h's sun_direction.
-void direction(double az_deg, double el_deg, double v[3]) {
-    const double az = az_deg * kPi / 180.0, el = el_deg * kPi / 180.0;
-    v[0] = std::cos(el) * std::sin(az);
-    v[1] = std::sin(el);
-    v[2] = -std::cos(el) * std::cos(az);
-}
 
 int days_in_month(int y, int m) {
     static const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -223,13 +216,11 @@ void Controller::target_from_clock(double clock_min, double* az, double* el) con
 // The clock time on the booth's date whose sun is closest (by angle) to (az, el): where the
 // time axis and the demo pick up from a hand-set sun, so that switching hardly moves it.
 double Controller::nearest_clock_min(double az, double el) const {
-    double want[3];
-    direction(az, el, want);
+    const glm::dvec3 want = sun_direction(az, el);
     auto closeness = [&](double m) {
-        double a = 0.0, e = 0.0, v[3];
+        double a = 0.0, e = 0.0;
         target_from_clock(m, &a, &e);
-        direction(a, e, v);
-        return v[0] * want[0] + v[1] * want[1] + v[2] * want[2];
+        return glm::dot(sun_direction(a, e), want);
     };
     double best_m = 0.0, best = -2.0;
     for (double m = 0.0; m < 1440.0; m += 4.0) {
@@ -658,15 +649,13 @@ void Controller::showcase_target(double phase, double* az, double* el) const {
 
 // The phase whose arc point is nearest (by angle) to (az, el), on the way out.
 double Controller::nearest_showcase_phase(double az, double el) const {
-    double want[3];
-    direction(az, el, want);
+    const glm::dvec3 want = sun_direction(az, el);
     double best = -2.0, best_p = 0.0;
     for (int k = 0; k < 200; ++k) {
         const double p = arc_loop_ ? k / 200.0 : 0.5 * k / 199.0;
-        double a = 0.0, e = 0.0, v[3];
+        double a = 0.0, e = 0.0;
         showcase_target(p, &a, &e);
-        direction(a, e, v);
-        const double c = v[0] * want[0] + v[1] * want[1] + v[2] * want[2];
+        const double c = glm::dot(sun_direction(a, e), want);
         if (c > best) { best = c; best_p = p; }
     }
     return best_p;

@@ -5,19 +5,19 @@
 #include <algorithm>
 #include <cmath>
 #include "control/solar.h"
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
+#include "base/units.h"
 
 namespace pl {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // camera.h's basis (camera_rays), unit length: the same view the renderer draws.
 struct Basis {
     glm::dvec3 forward, right, up;
 };
 Basis view_basis(double yaw_deg, double pitch_deg) {
-    const double y = yaw_deg * kDeg, p = pitch_deg * kDeg;
+    const double y = yaw_deg * kDegToRad, p = pitch_deg * kDegToRad;
     Basis b;
     b.forward = {std::cos(p) * std::sin(y), std::sin(p), -std::cos(p) * std::cos(y)};
     b.right = {std::cos(y), 0.0, std::sin(y)};
@@ -77,8 +77,8 @@ std::vector<PatchGroup> patch_groups(const Highlight& h, const Light& light) {
     }
     for (PatchGroup& g : groups) {
         g.centre /= g.weight;
-        g.yaw_deg = azimuth_of(g.centre) / kDeg;
-        g.pitch_deg = std::atan2(g.centre.y, std::hypot(g.centre.x, g.centre.z)) / kDeg;
+        g.yaw_deg = azimuth_of(g.centre) / kDegToRad;
+        g.pitch_deg = std::atan2(g.centre.y, std::hypot(g.centre.x, g.centre.z)) / kDegToRad;
     }
     std::sort(groups.begin(), groups.end(), [](const PatchGroup& a, const PatchGroup& b) {
         return a.weight > b.weight || (a.weight == b.weight && a.window < b.window);
@@ -89,7 +89,7 @@ std::vector<PatchGroup> patch_groups(const Highlight& h, const Light& light) {
 double lit_screen_fraction(const Highlight& h, double yaw_deg, double pitch_deg, double vfov_deg,
                            double aspect) {
     const Basis b = view_basis(yaw_deg, pitch_deg);
-    const double tv = std::tan(0.5 * vfov_deg * kDeg), th = tv * aspect;
+    const double tv = std::tan(0.5 * vfov_deg * kDegToRad), th = tv * aspect;
     // Frustum planes in camera coordinates (X right, Y up, Z forward), all through the eye but
     // the near one (which only removes what is behind it).
     const glm::dvec3 planes[4] = {{-1.0, 0.0, th}, {1.0, 0.0, th}, {0.0, -1.0, tv}, {0.0, 1.0, tv}};

@@ -2,13 +2,13 @@
 // (Julian century, mean longitude and anomaly, equation of centre, apparent longitude,
 // obliquity, declination, equation of time, hour angle, zenith, refraction, azimuth).
 #include "control/solar.h"
+#include "base/units.h"
 
 #include <cmath>
 
 namespace pl {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double rad(double deg) { return deg * (kPi / 180.0); }
 double deg(double r) { return r * (180.0 / kPi); }
 

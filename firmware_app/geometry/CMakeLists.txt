@@ -1,6 +1,5 @@
-# pl_geometry: the scene loader and the highlight geometry (no GL). Also compiles firmware_app/scene.
-file(GLOB PL_GEOMETRY_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/../scene/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(pl_geometry STATIC ${PL_GEOMETRY_SOURCES})
-target_link_libraries(pl_geometry PUBLIC glm::glm PRIVATE tomlplusplus::tomlplusplus pl_log pl_warnings)
+# firmware_app/geometry: the highlight geometry (library pl_geometry, no GL): beams through the
+# windows, clipping, tessellation, the paper's method, the overlay and the fit of a room to a photo.
+add_library(pl_geometry STATIC beam.cpp clip.cpp fit.cpp fit_points.cpp highlight.cpp overlay.cpp
+  paper.cpp raster.cpp tessellate.cpp)
+target_link_libraries(pl_geometry PUBLIC pl_scene glm::glm PRIVATE pl_base pl_warnings)

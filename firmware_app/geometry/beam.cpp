@@ -2,10 +2,10 @@
 // tests every texel's room point against them. The oracle is the reference for every method.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include "geometry/beam_internal.h"
 #include "geometry/highlight.h"
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
+#include "base/units.h"
 
 namespace pl {
 
@@ -93,7 +93,7 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
     const PanoramaFrame& frame = scene.panorama.frame;
     std::vector<double> col_s(static_cast<size_t>(width)), col_c(static_cast<size_t>(width));
     for (int i = 0; i < width; ++i) { // phi in the scene frame: image azimuth + yaw
-        const double phi = ((i + 0.5) / width - 0.5) * 2.0 * std::numbers::pi + frame.yaw_deg * std::numbers::pi / 180.0;
+        const double phi = ((i + 0.5) / width - 0.5) * 2.0 * kPi + frame.yaw_deg * kPi / 180.0;
         col_s[static_cast<size_t>(i)] = std::sin(phi);
         col_c[static_cast<size_t>(i)] = std::cos(phi);
     }
@@ -103,7 +103,7 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
         if (frame.projection == Projection::cylindrical) {
             y = frame.top + (frame.bottom - frame.top) * v;
         } else {
-            const double el = (0.5 - v) * std::numbers::pi;
+            const double el = (0.5 - v) * kPi;
             ce = std::cos(el);
             y = std::sin(el);
         }

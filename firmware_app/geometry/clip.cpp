@@ -2,7 +2,7 @@
 #include "geometry/clip.h"
 #include <algorithm>
 #include <cmath>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 
 namespace pl {
 

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 
 namespace pl {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include "geometry/clip.h"
 #include "geometry/paper.h"
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 #include "geometry/tessellate.h"
 
 namespace pl {

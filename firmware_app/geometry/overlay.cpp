@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <utility>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
+#include "base/units.h"
 
 namespace pl {
 namespace {
@@ -164,7 +164,7 @@ std::vector<OverlayLine> overlay_view_lines(const Scene& scene, const ViewBasis&
     // The horizon: the plane y = 0 through the eye, a straight line in a level pinhole or not.
     OverlayLine hz{OverlayKind::horizon, {}};
     for (int i = 0; i <= 720; ++i) {
-        const double phi = i * std::numbers::pi / 360.0;
+        const double phi = i * kPi / 360.0;
         const glm::dvec3 c = camera_coords(view, {std::sin(phi), 0.0, -std::cos(phi)});
         if (c.z > kNear) {
             hz.points.push_back(view_pixel(c, width, height));

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include "geometry/beam_internal.h"
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 #include "geometry/tessellate.h"
 
 namespace pl {

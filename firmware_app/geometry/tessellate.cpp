@@ -12,15 +12,14 @@
 #include "geometry/tessellate.h"
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <span>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
+#include "base/units.h"
 
 namespace pl {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kMinGap = 1e-12; // azimuths closer than this are one breakpoint
 
 // The panorama's (phi, slope) -> pixel mapping. Inside, a point's height is its slope

@@ -3,7 +3,7 @@
 #pragma once
 #include <glm/glm.hpp>
 #include <string>
-#include "geometry/projection.h"
+#include "scene/projection.h"
 
 namespace pl {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include "app/log.h"
+#include "base/log.h"
 #include "render/embedded_shaders.h"
 
 namespace pl {

@@ -3,7 +3,7 @@
 #include <GLES3/gl3.h>
 #include <algorithm>
 #include <cmath>
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 namespace {

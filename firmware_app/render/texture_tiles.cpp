@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 namespace {

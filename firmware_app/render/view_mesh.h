@@ -13,7 +13,7 @@
 // inside the lit rectangle.
 #pragma once
 #include <vector>
-#include "geometry/projection.h"
+#include "scene/projection.h"
 #include "render/camera.h"
 #include "render/texture_tiles.h"
 

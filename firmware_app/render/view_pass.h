@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 #include <glm/glm.hpp>
-#include "geometry/projection.h"
+#include "scene/projection.h"
 #include "render/camera.h"
 #include "render/gl_program.h"
 #include "render/texture_tiles.h"

@@ -2,18 +2,18 @@
 // Every rejection is one line "FILE:LINE: key 'a.b': reason" so a user can fix the file
 // without reading code; nothing here throws past load_scene/parse_scene.
 #include "scene/scene.h"
-#include "app/log.h" // one_line
+#include "base/log.h" // one_line
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <string_view>
 #include <toml++/toml.h>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 #include "scene/toml_read.h"
+#include "base/units.h"
 
 namespace pl {
 
@@ -29,14 +29,6 @@ const char* face_name(Face face) {
     return "?";
 }
 
-glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg) {
-    const double az = azimuth_deg * std::numbers::pi / 180.0;
-    const double el = elevation_deg * std::numbers::pi / 180.0;
-    // Exact values at the poles, so that elevation +-90 gives a pure vertical.
-    const double ce = (std::fabs(elevation_deg) == 90.0) ? 0.0 : std::cos(el);
-    const double se = (std::fabs(elevation_deg) == 90.0) ? std::copysign(1.0, elevation_deg) : std::sin(el);
-    return {ce * std::sin(az), se, -ce * std::cos(az)};
-}
 
 namespace {
 
@@ -232,7 +224,7 @@ bool parse_window(const Reporter& r, const toml::table& t, const std::string& ke
                                           std::to_string((i + 1) % n));
         turning += std::atan2(e0.x * e1.y - e0.y * e1.x, glm::dot(e0, e1));
     }
-    if (std::fabs(std::fabs(turning) - 2.0 * std::numbers::pi) > 1e-6)
+    if (std::fabs(std::fabs(turning) - 2.0 * kPi) > 1e-6)
         return r.fail(line, ckey, "not convex: the outline crosses itself");
     return true;
 }

@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 #include <glm/glm.hpp>
-#include "geometry/projection.h"
+#include "base/light.h"
+#include "scene/projection.h"
 
 namespace pl {
 
@@ -24,19 +25,6 @@ struct Window {
     Face face = Face::z_min; // derived by the loader
     bool operator==(const Window&) const = default;
 };
-
-enum class LightType { sun, point };
-
-struct Light {
-    LightType type = LightType::sun;
-    double azimuth_deg = 180.0;     // sun: where the sun is, seen from the eye (same azimuth as phi)
-    double elevation_deg = 10.0;    // sun: above the horizon, degrees
-    glm::dvec3 position{0.0, 0.8, 3.0}; // point light position
-    bool operator==(const Light&) const = default;
-};
-
-// Unit vector from the eye toward the sun: (cos el sin az, sin el, -cos el cos az).
-glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg);
 
 struct Panorama {
     std::string image;          // absolute or relative to the working directory (resolved by the loader)

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <glm/glm.hpp>
 #include <toml++/toml.h>
-#include "app/log.h" // one_line
+#include "base/log.h" // one_line
 
 namespace pl::tomlread {
 

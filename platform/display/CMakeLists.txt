@@ -2,7 +2,7 @@
 # EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM (kms.cmake, shared with
 # tests/kms) when libgbm and libdrm are found.
 add_library(pl_display STATIC display.cpp egl_context.cpp display_headless.cpp drm_list.cpp)
-target_link_libraries(pl_display PUBLIC PkgConfig::EGL PkgConfig::GLESV2 PRIVATE pl_warnings pl_log)
+target_link_libraries(pl_display PUBLIC PkgConfig::EGL PkgConfig::GLESV2 pl_base PRIVATE pl_warnings)
 target_include_directories(pl_display PUBLIC ${CMAKE_SOURCE_DIR}/platform)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/kms.cmake)

@@ -3,7 +3,7 @@
 #include <GLES2/gl2.h>
 #include <cstdlib>
 #include <cstring>
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include "base/key_event.h"
 
 namespace pl {
 
@@ -18,14 +19,6 @@ struct DisplayOptions {
     std::string drm_connector;    // kms: "HDMI-A-1"; empty = first connected
     std::string mode;             // kms: "1920x1080" or "1920x1080@60"; empty = preferred
     bool vsync = true;
-};
-
-// Raw keys from a window, for the keyboard input backend (platform/input) to translate.
-struct KeyEvent {
-    enum Key { left, right, up, down, space, escape, other };
-    Key key = other;
-    bool pressed = false;
-    int64_t t_ns = 0; // CLOCK_MONOTONIC
 };
 
 class Display {

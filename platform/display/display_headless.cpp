@@ -4,7 +4,7 @@
 #include <GLES2/gl2.h>
 #include <time.h>
 #include <vector>
-#include "app/log.h"
+#include "base/log.h"
 #include "display/display.h"
 #include "display/egl_context.h"
 

@@ -15,7 +15,7 @@
 #include <cstring>
 #include <ctime>
 
-#include "app/log.h"
+#include "base/log.h"
 #include "display/kms_device.h"
 #include "display/kms_display.h"
 #include "display/kms_flip.h"

@@ -8,7 +8,7 @@
 #include <GLES2/gl2.h>
 #include <time.h>
 #include <cstdlib>
-#include "app/log.h"
+#include "base/log.h"
 #include "display/display.h"
 #include "display/egl_context.h"
 

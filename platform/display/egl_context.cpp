@@ -4,7 +4,7 @@
 #include <cstring>
 #include <iterator>
 #include <vector>
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 

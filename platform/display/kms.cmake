@@ -13,7 +13,7 @@ if(NOT TARGET pl_kms_logic)
     ${CMAKE_CURRENT_LIST_DIR}/kms_hotplug.cpp
     ${CMAKE_CURRENT_LIST_DIR}/kms_hotplug_watch.cpp)
   target_include_directories(pl_kms_logic PUBLIC ${CMAKE_SOURCE_DIR}/platform ${CMAKE_SOURCE_DIR}/firmware_app)
-  target_link_libraries(pl_kms_logic PRIVATE pl_warnings pl_log)
+  target_link_libraries(pl_kms_logic PRIVATE pl_warnings pl_base)
   if(UDEV_FOUND)
     target_link_libraries(pl_kms_logic PRIVATE PkgConfig::UDEV)
     target_compile_definitions(pl_kms_logic PRIVATE PANOLIGHT_HAVE_UDEV=1)
@@ -27,6 +27,6 @@ if(PANOLIGHT_HAVE_KMS AND TARGET pl_display)
     ${CMAKE_CURRENT_LIST_DIR}/kms_modeset_drm.cpp
     ${CMAKE_CURRENT_LIST_DIR}/kms_gbm_egl.cpp)
   target_link_libraries(pl_display PRIVATE pl_kms_logic PkgConfig::GBM PkgConfig::DRM PkgConfig::EGL
-    PkgConfig::GLESV2 pl_log)
+    PkgConfig::GLESV2 pl_base)
   target_compile_definitions(pl_display PUBLIC PANOLIGHT_HAVE_KMS_BACKEND=1)
 endif()

@@ -10,7 +10,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "app/log.h"
+#include "base/log.h"
 #include "display/egl_context.h"
 
 namespace pl {

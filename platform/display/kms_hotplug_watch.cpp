@@ -15,7 +15,7 @@
 #include <libudev.h>
 #endif
 
-#include "app/log.h"
+#include "base/log.h"
 
 namespace pl {
 

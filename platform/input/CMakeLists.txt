@@ -12,7 +12,7 @@ add_library(pl_input STATIC
   backend_missing.cpp
   device_list.cpp
   device_probe.cpp)
-target_link_libraries(pl_input PUBLIC pl_log PRIVATE pl_warnings)
+target_link_libraries(pl_input PUBLIC pl_base PRIVATE pl_warnings)
 
 set(PL_HAVE_GPIOD 0)
 set(PL_GPIOD_V2 0)

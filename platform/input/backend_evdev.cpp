@@ -15,7 +15,7 @@
 
 #include <libevdev/libevdev.h>
 
-#include "app/log.h"
+#include "base/log.h"
 #include "input/backend_config.h"
 #include "input/evdev_translate.h"
 #include "input/reopener.h"

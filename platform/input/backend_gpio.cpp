@@ -17,7 +17,7 @@
 
 #include <gpiod.h>
 
-#include "app/log.h"
+#include "base/log.h"
 #include "input/backend_config.h"
 #include "input/reopener.h"
 

@@ -23,7 +23,7 @@
 
 #include <hidapi.h>
 
-#include "app/log.h"
+#include "base/log.h"
 #include "input/backend_config.h"
 #include "input/reopener.h"
 

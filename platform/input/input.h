@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "display/display.h" // KeyEvent
+#include "base/key_event.h"
 #include "input/input_event.h"
 
 namespace pl {

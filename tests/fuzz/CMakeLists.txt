@@ -33,7 +33,7 @@ function(pl_fuzz_instrumented_copy lib)
     endif()
   endforeach()
   add_library(${lib}_fuzz STATIC EXCLUDE_FROM_ALL ${abs_srcs})
-  foreach(prop COMPILE_DEFINITIONS INCLUDE_DIRECTORIES COMPILE_OPTIONS)
+  foreach(prop COMPILE_DEFINITIONS INCLUDE_DIRECTORIES INTERFACE_INCLUDE_DIRECTORIES COMPILE_OPTIONS)
     get_target_property(v ${lib} ${prop})
     if(v)
       set_property(TARGET ${lib}_fuzz PROPERTY ${prop} ${v})
@@ -56,11 +56,11 @@ function(pl_fuzz_instrumented_copy lib)
 endfunction()
 
 # The image wrapper alone (pl_render also holds the GL passes, which the fuzzer does not need).
-pl_fuzz_instrumented_copy(pl_log)
+pl_fuzz_instrumented_copy(pl_base)
 add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/firmware_app/render/image_load.cpp
             ${CMAKE_SOURCE_DIR}/firmware_app/render/exr_header_check.cpp)
 target_compile_options(pl_image_load_fuzz PRIVATE ${PL_FUZZ_COMPILE_FLAGS})
-target_link_libraries(pl_image_load_fuzz PUBLIC pl_log_fuzz pl_oiio PRIVATE pl_warnings)
+target_link_libraries(pl_image_load_fuzz PUBLIC pl_base_fuzz pl_oiio PRIVATE pl_warnings)
 
 set(PL_FUZZ_TARGETS)
 function(pl_add_fuzzer name lib)

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 #include "geometry/fit.h"
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 
 namespace pl::test {
 

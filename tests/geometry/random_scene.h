@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include "geometry/room_box.h"
+#include "scene/room_box.h"
 #include "scene/scene.h"
 
 namespace pl::test {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <numbers>
-#include "geometry/projection.h"
+#include "scene/projection.h"
 
 namespace pl {
 namespace {

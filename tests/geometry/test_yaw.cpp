@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include "geometry/highlight.h"
-#include "geometry/projection.h"
+#include "scene/projection.h"
 #include "geometry/raster.h"
 #include "random_scene.h"
 #include "truth.h"

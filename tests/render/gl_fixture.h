@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 #include "display/display.h"
-#include "geometry/projection.h"
+#include "scene/projection.h"
 #include "render/camera.h"
 #include "render/image_load.h"
 

@@ -1,8 +1,8 @@
 // projection.cpp: direction <-> panorama texture coordinate, for both projections
 // (conventions in projection.h). Every caller that maps texels or quad corners uses these.
-#include "geometry/projection.h"
+#include "scene/projection.h"
+#include "base/units.h"
 #include <cmath>
-#include <numbers>
 
 namespace pl {
 
@@ -10,13 +10,13 @@ double azimuth_of(const glm::dvec3& dir) { return std::atan2(dir.x, -dir.z); }
 
 glm::dvec3 rotate_azimuth(const glm::dvec3& d, double deg) {
     if (deg == 0.0) return d;
-    const double a = deg * std::numbers::pi / 180.0;
+    const double a = deg * kPi / 180.0;
     const double c = std::cos(a), s = std::sin(a);
     return {d.x * c - d.z * s, d.y, d.z * c + d.x * s};
 }
 
 glm::dvec2 direction_to_uv(const PanoramaFrame& frame, const glm::dvec3& scene_dir) {
-    const double pi = std::numbers::pi;
+    const double pi = kPi;
     const glm::dvec3 dir = rotate_azimuth(scene_dir, -frame.yaw_deg); // into the image's frame
     double u = azimuth_of(dir) / (2.0 * pi) + 0.5;
     if (u >= 1.0) u -= 1.0; // phi = +180 deg is the left edge, u = 0
@@ -38,7 +38,7 @@ glm::dvec2 direction_to_uv(const PanoramaFrame& frame, const glm::dvec3& scene_d
 }
 
 glm::dvec3 uv_to_direction(const PanoramaFrame& frame, const glm::dvec2& uv) {
-    const double pi = std::numbers::pi;
+    const double pi = kPi;
     const double phi = (uv.x - 0.5) * 2.0 * pi;
     const double s = std::sin(phi), c = std::cos(phi);
     if (frame.projection == Projection::cylindrical) {

@@ -1,5 +1,5 @@
 // log.cpp: leveled logging to stderr with a level prefix that journald understands (<N>).
-#include "app/log.h"
+#include "base/log.h"
 #include <cstdio>
 #include <cstdlib>
 
