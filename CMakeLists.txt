@@ -97,8 +97,9 @@ if(GBM_FOUND AND DRM_FOUND)
   set(PANOLIGHT_HAVE_KMS ON)
 endif()
 
-# Includes are rooted at the two source trees: "geometry/beam.h", "display/display.h".
-include_directories(${CMAKE_SOURCE_DIR}/firmware_app ${CMAKE_SOURCE_DIR}/platform ${CMAKE_BINARY_DIR}/generated)
+# Each library has its own include root, <folder>/include/<name>/ ("geometry/beam.h" is
+# firmware_app/geometry/include/geometry/beam.h), given only to what links it: an include of a
+# layer a target does not depend on fails to compile.
 
 set(PANOLIGHT_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set(PANOLIGHT_CONTENT_DIR ${CMAKE_SOURCE_DIR}/content)
@@ -113,8 +114,8 @@ if(PANOLIGHT_BENCH)
 endif()
 
 # Libraries, in data-flow order. Each folder owns its CMakeLists.txt.
-foreach(dir base firmware_app/scene firmware_app/geometry firmware_app/control platform/input platform/display
-            firmware_app/render firmware_app/app firmware_app platform/deploy)
+foreach(dir base firmware_app/scene firmware_app/geometry firmware_app/control platform/input platform/kms
+            platform/display firmware_app/render firmware_app/config firmware_app/app firmware_app platform/deploy)
   add_subdirectory(${dir})
 endforeach()
 if(PANOLIGHT_TESTS)

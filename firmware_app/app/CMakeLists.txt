@@ -1,12 +1,9 @@
-# firmware_app/app: the config file loader (library pl_config), and the run loop, its renderer
-# adapter and the trace (library pl_app).
-add_library(pl_config STATIC config.cpp)
-target_link_libraries(pl_config PUBLIC pl_control pl_input PRIVATE tomlplusplus::tomlplusplus pl_base pl_warnings)
-
+# firmware_app/app: the run loop, its renderer adapter and the trace (library pl_app).
 # The cmd_*.cpp files are compiled into the panolight executable (firmware_app/CMakeLists.txt).
 add_library(pl_app STATIC run_loop.cpp frame_renderer.cpp trace.cpp install_paths.cpp)
 target_link_libraries(pl_app PUBLIC pl_render pl_display pl_input pl_control pl_config pl_geometry pl_base
   PRIVATE pl_warnings)
+target_include_directories(pl_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The bundled room: the installed copy beside the executable, else the source tree's
 # (install_paths.cpp; no install prefix is compiled in: the .deb is /usr whatever the prefix).
 target_compile_definitions(pl_app PRIVATE

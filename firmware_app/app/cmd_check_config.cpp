@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 #include "app/command.h"
-#include "app/config.h"
+#include "config/config.h"
 #include "base/log.h"
 
 namespace pl {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 #include "app/command.h"
-#include "app/config.h" // error_at_key
+#include "config/config.h" // error_at_key
 #include "base/log.h"
 #include "geometry/overlay.h"
 #include "render/image_load.h"

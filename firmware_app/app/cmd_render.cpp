@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 #include "app/command.h"
-#include "app/config.h" // error_at_key
+#include "config/config.h" // error_at_key
 #include "base/log.h"
 #include "display/display.h"
 #include "geometry/overlay.h"

@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include "app/command.h"
-#include "app/config.h"
+#include "config/config.h"
 #include "base/log.h"
 #include "app/run_loop.h"
 #include "render/renderer.h" // parse_size

@@ -24,4 +24,4 @@ add_library(pl_render STATIC
   gl_program.cpp image_load.cpp exr_header_check.cpp texture_tiles.cpp camera.cpp view_pass.cpp view_mesh.cpp lightmap_pass.cpp
   blit_pass.cpp renderer.cpp)
 target_link_libraries(pl_render PUBLIC pl_display pl_geometry glm::glm PRIVATE pl_warnings pl_base pl_oiio)
-target_include_directories(pl_render PUBLIC ${CMAKE_SOURCE_DIR}/firmware_app ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(pl_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -1,9 +1,8 @@
 # platform/display: the display seam (display.h) and its backends. headless (EGL surfaceless or
-# EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM (kms.cmake, shared with
-# tests/kms) when libgbm and libdrm are found.
+# EGL device + FBO) is always built; X11 when libX11 is found; KMS/GBM (kms.cmake) when libgbm and libdrm are found.
 add_library(pl_display STATIC display.cpp egl_context.cpp display_headless.cpp drm_list.cpp)
 target_link_libraries(pl_display PUBLIC PkgConfig::EGL PkgConfig::GLESV2 pl_base PRIVATE pl_warnings)
-target_include_directories(pl_display PUBLIC ${CMAKE_SOURCE_DIR}/platform)
+target_include_directories(pl_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/kms.cmake)
 

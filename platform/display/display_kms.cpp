@@ -16,11 +16,11 @@
 #include <ctime>
 
 #include "base/log.h"
-#include "display/kms_device.h"
+#include "kms/kms_device.h"
 #include "display/kms_display.h"
-#include "display/kms_flip.h"
+#include "kms/kms_flip.h"
 #include "display/kms_gbm_egl.h"
-#include "display/kms_hotplug.h"
+#include "kms/kms_hotplug.h"
 #include "display/kms_modeset_drm.h"
 
 namespace pl {

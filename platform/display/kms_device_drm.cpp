@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "display/kms_device.h"
+#include "kms/kms_device.h"
 
 namespace pl {
 

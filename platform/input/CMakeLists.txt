@@ -12,6 +12,7 @@ add_library(pl_input STATIC
   backend_missing.cpp
   device_list.cpp
   device_probe.cpp)
+target_include_directories(pl_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pl_input PUBLIC pl_base PRIVATE pl_warnings)
 
 set(PL_HAVE_GPIOD 0)

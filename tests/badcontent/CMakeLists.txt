@@ -1,9 +1,6 @@
 # tests/badcontent: the bad-content corpus (files/, expect.tsv) run through the real panolight
 # binary, one CTest test per bad file (label unit), and the faults it must survive (faults.py,
 # label sim: simulated clock, headless display).
-if(NOT TARGET panolight)
-  return()
-endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/expect.tsv pl_bad_rows)

@@ -2,9 +2,6 @@
 # the command, unknown commands, every pair of contradicting options, and the logged view clamp.
 # The flags and view_clamp sections draw (headless GL, label gl); the others exit before a
 # display opens (label unit).
-if(NOT TARGET panolight)
-  return()
-endif()
 set(cli_check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py $<TARGET_FILE:panolight>)
 add_test(NAME cli.unknown_command COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/unknown unknown)
 add_test(NAME cli.contradictions COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/contradictions contradictions)

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 #include <vector>
-#include "app/config.h"
+#include "config/config.h"
 
 namespace pl {
 namespace {

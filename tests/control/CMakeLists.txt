@@ -1,8 +1,5 @@
 # tests/control: NOAA solar position against published values; the controller and demo mode on
 # a fixed clock.
-if(NOT TARGET pl_control)
-  return()
-endif()
 add_executable(test_control test_solar.cpp test_controller.cpp test_demo.cpp test_showcase.cpp)
 target_link_libraries(test_control PRIVATE pl_control pl_warnings GTest::gtest_main)
 target_compile_definitions(test_control PRIVATE
@@ -10,7 +7,7 @@ target_compile_definitions(test_control PRIVATE
 gtest_discover_tests(test_control PROPERTIES LABELS unit)
 
 # Benchmark: per-frame controller cost (not a test; one quick smoke run is labelled bench-quick).
-if(TARGET benchmark::benchmark)
+if(PANOLIGHT_BENCH)
   add_executable(bench_control bench_control.cpp)
   target_link_libraries(bench_control PRIVATE pl_control benchmark::benchmark pl_warnings)
   add_test(NAME bench_control_smoke COMMAND bench_control --benchmark_min_time=0.01)

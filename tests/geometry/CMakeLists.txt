@@ -18,7 +18,7 @@ target_link_libraries(geometry_truth_tests PRIVATE pl_geometry pl_geometry_testu
 gtest_discover_tests(geometry_truth_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Benchmark: microseconds per recompute (not a test; one quick smoke run is labelled bench-quick).
-if(TARGET benchmark::benchmark)
+if(PANOLIGHT_BENCH)
   add_executable(bench_geometry bench_geometry.cpp)
   target_link_libraries(bench_geometry PRIVATE pl_geometry benchmark::benchmark pl_warnings)
   add_test(NAME bench_geometry_smoke

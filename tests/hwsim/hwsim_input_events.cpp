@@ -1,6 +1,6 @@
 // hwsim_input_events.cpp: runs one of panolight's own input backends (pl_input's open_input,
 // the libgpiod or hidapi code the app uses) against the kernel devices of the hwsim guest,
-// with the same poll-then-dispatch loop contract as the app's run loop (platform/input/input.h),
+// with the same poll-then-dispatch loop contract as the app's run loop (platform/input/include/input/input.h),
 // and reports what it decoded. The lane's tests compare that with what the drivers injected.
 //
 // --busy-ms N stands in for a frame's work: after poll() wakes, the loop is busy N ms before

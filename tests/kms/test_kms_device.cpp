@@ -1,7 +1,7 @@
 // test_kms_device.cpp: DRM device choice on fake device lists.
 #include <gtest/gtest.h>
 
-#include "display/kms_device.h"
+#include "kms/kms_device.h"
 
 using pl::DrmDeviceInfo;
 

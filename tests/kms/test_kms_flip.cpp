@@ -3,7 +3,7 @@
 
 #include <cerrno>
 
-#include "display/kms_flip.h"
+#include "kms/kms_flip.h"
 
 using pl::FlipMachine;
 

@@ -1,7 +1,7 @@
 // test_kms_hotplug.cpp: the hotplug decisions (monitor power-cycled, swapped, gone).
 #include <gtest/gtest.h>
 
-#include "display/kms_hotplug.h"
+#include "kms/kms_hotplug.h"
 
 using pl::HotplugAction;
 using pl::ModeInfo;

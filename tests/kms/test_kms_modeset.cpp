@@ -1,7 +1,7 @@
 // test_kms_modeset.cpp: connector / mode / CRTC / plane choice and config string parsing.
 #include <gtest/gtest.h>
 
-#include "display/kms_modeset.h"
+#include "kms/kms_modeset.h"
 
 using pl::ConnectorInfo;
 using pl::ModeInfo;

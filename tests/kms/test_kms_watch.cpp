@@ -5,7 +5,7 @@
 #include <poll.h>
 #include <unistd.h>
 
-#include "display/kms_hotplug.h"
+#include "kms/kms_hotplug.h"
 
 namespace {
 bool readable(int fd, int timeout_ms) {

@@ -1,5 +1,5 @@
 // kms_hotplug.cpp: the pure hotplug decisions (see kms_hotplug.h).
-#include "display/kms_hotplug.h"
+#include "kms/kms_hotplug.h"
 
 #include <cmath>
 

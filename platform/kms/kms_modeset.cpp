@@ -1,5 +1,5 @@
 // kms_modeset.cpp: the pure connector / mode / CRTC / plane choice (see kms_modeset.h).
-#include "display/kms_modeset.h"
+#include "kms/kms_modeset.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,5 +1,5 @@
 // kms_device.cpp: the pure DRM device choice (see kms_device.h). No libdrm here.
-#include "display/kms_device.h"
+#include "kms/kms_device.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 // config.cpp: reads panolight.toml with toml++ and checks every key against a fixed schema,
 // collecting all problems with their source lines instead of stopping at the first one.
-#include "app/config.h"
+#include "config/config.h"
 #include "base/log.h" // one_line
 
 #include <sys/stat.h>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <vector>
-#include "app/config.h"
+#include "config/config.h"
 
 namespace pl {
 

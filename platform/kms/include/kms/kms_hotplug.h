@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "display/kms_modeset.h"
+#include "kms/kms_modeset.h"
 
 namespace pl {
 

@@ -2,7 +2,7 @@
 // monitor (hotplug uevents, when built with libudev) and a periodic timerfd (flip timeouts, and
 // connector re-probing when there is no udev). Display::fd() is the epoll fd: it polls readable
 // whenever any of the three is.
-#include "display/kms_hotplug.h"
+#include "kms/kms_hotplug.h"
 
 #include <sys/epoll.h>
 #include <sys/timerfd.h>

@@ -1,5 +1,5 @@
 // kms_flip.cpp: the pure page-flip state machine (see kms_flip.h).
-#include "display/kms_flip.h"
+#include "kms/kms_flip.h"
 
 #include <cerrno>
 #include <cstring>
