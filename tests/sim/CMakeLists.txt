@@ -55,3 +55,11 @@ foreach(room bundled_cyl bundled_equirect)
   endif()
   set_tests_properties(showcase_takeover_${room} PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()
+
+# What a reload changes, planned from the running config and the reloaded one (app/reload_plan.h;
+# pure, no player): label `unit`.
+if(TARGET pl_app)
+  add_executable(test_reload_plan test_reload_plan.cpp)
+  target_link_libraries(test_reload_plan PRIVATE pl_app pl_warnings GTest::gtest_main)
+  gtest_discover_tests(test_reload_plan PROPERTIES LABELS unit)
+endif()
