@@ -1,7 +1,11 @@
 # firmware_app/app: the run loop, its renderer adapter and the trace (library pl_app).
 # The cmd_*.cpp files are compiled into the panolight executable (firmware_app/CMakeLists.txt).
-add_library(pl_app STATIC run_loop.cpp player.cpp reload_plan.cpp run_view.cpp frame_renderer.cpp trace.cpp install_paths.cpp)
-target_link_libraries(pl_app PUBLIC pl_render pl_display pl_input pl_control pl_config pl_geometry pl_log
+# The pure half of a reload (reload_plan.cpp: what a SIGHUP changes, from two configs): apart,
+# so that it builds and is tested against the config alone, with no GL, display or input.
+add_library(pl_reload STATIC reload_plan.cpp)
+target_link_libraries(pl_reload PUBLIC pl_config PRIVATE pl_warnings)
+add_library(pl_app STATIC run_loop.cpp player.cpp run_view.cpp frame_renderer.cpp trace.cpp install_paths.cpp)
+target_link_libraries(pl_app PUBLIC pl_reload pl_render pl_display pl_input pl_control pl_config pl_geometry pl_log
   PRIVATE pl_warnings)
 # The bundled room: the installed copy beside the executable, else the source tree's
 # (install_paths.cpp; no install prefix is compiled in: the .deb is /usr whatever the prefix).

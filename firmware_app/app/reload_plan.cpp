@@ -5,6 +5,22 @@
 
 namespace pl {
 
+void apply_overrides(const RunOverrides& f, Config* c) {
+    if (!f.scene.empty()) c->scene = f.scene;
+    if (!f.display_backend.empty()) c->display.backend = f.display_backend;
+    if (!f.input_spec.empty()) {
+        c->input.spec = f.input_spec;
+        c->input.spec_key.clear(); // no longer a key of the file
+    }
+    if (f.width > 0 && f.height > 0) {
+        c->display.width = f.width;
+        c->display.height = f.height;
+    }
+    if (f.fullscreen) c->display.fullscreen = true;
+    if (f.demo) c->control.start_in_demo = true;
+    if (!f.trace.empty()) c->log.trace = f.trace;
+}
+
 std::vector<std::string> changed_display_keys(const DisplayConfig& a, const DisplayConfig& b) {
     // DisplayConfig has no operator== (config.h belongs to the config loader), and a changed key
     // must be named anyway. The structured bindings name every field: a field added to

@@ -9,6 +9,17 @@
 
 namespace pl {
 
+// The command-line flags that override the config file; kept so that a reload (SIGHUP) applies
+// them again over the fresh file. Empty / false = not given.
+struct RunOverrides {
+    std::string scene, display_backend, input_spec, trace;
+    int width = 0, height = 0;     // --size (0 = not given)
+    bool fullscreen = false, demo = false;
+};
+
+// Puts the flags over a loaded config (`input.spec_key` is cleared when --input replaces the spec).
+void apply_overrides(const RunOverrides& flags, Config* config);
+
 struct ReloadPlan {
     // false: there is no config file, or it failed to load; every setting stays as it runs.
     bool config_loaded = false;

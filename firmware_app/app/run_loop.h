@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 #include "app/config.h"
+#include "app/reload_plan.h" // RunOverrides, apply_overrides
 
 namespace pl {
 
@@ -13,17 +14,6 @@ struct ScreenshotRequest {
     int64_t frame = 0;
     std::string path;
 };
-
-// The command-line flags that override the config file; kept so that a reload (SIGHUP) applies
-// them again over the fresh file. Empty / false = not given.
-struct RunOverrides {
-    std::string scene, display_backend, input_spec, trace;
-    int width = 0, height = 0;     // --size (0 = not given)
-    bool fullscreen = false, demo = false;
-};
-
-// Puts the flags over a loaded config (`input.spec_key` is cleared when --input replaces the spec).
-void apply_overrides(const RunOverrides& flags, Config* config);
 
 struct RunOptions {
     Config config;                 // the config file with command-line overrides applied

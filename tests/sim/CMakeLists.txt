@@ -57,9 +57,9 @@ foreach(room bundled_cyl bundled_equirect)
 endforeach()
 
 # What a reload changes, planned from the running config and the reloaded one (app/reload_plan.h;
-# pure, no player): label `unit`.
-if(TARGET pl_app)
+# pure, no player, no GL): label `unit`.
+if(TARGET pl_reload)
   add_executable(test_reload_plan test_reload_plan.cpp)
-  target_link_libraries(test_reload_plan PRIVATE pl_app pl_warnings GTest::gtest_main)
+  target_link_libraries(test_reload_plan PRIVATE pl_reload pl_warnings GTest::gtest_main)
   gtest_discover_tests(test_reload_plan PROPERTIES LABELS unit)
 endif()

@@ -10,8 +10,7 @@
 #include <vector>
 
 #include "app/config.h"
-#include "app/reload_plan.h"
-#include "app/run_loop.h"
+#include "app/reload_plan.h" // RunOverrides, apply_overrides
 
 namespace pl {
 namespace {
