@@ -1,8 +1,9 @@
 // player.h: `panolight run` as a Player, one object per run with one function per step of the
 // loop (docs/architecture.md, "One frame of panolight run"):
-//   open -> { wait -> handle_signals (reload) -> take_input -> [frame due] update -> render ->
-//   present -> trace_frame -> advance_clock -> stop? } -> finish
-// One thread, every wait one poll() (run_loop.cpp's header). A reload (SIGHUP) is planned by the
+//   open -> { wait (-> handle_signals -> reload) -> take_input -> [frame_due] render (controller,
+//   highlight, camera, draw, screenshots) -> present -> trace_frame -> advance_clock ->
+//   should_stop } -> finish
+// One thread, every wait one poll() (player.cpp's header). A reload (SIGHUP) is planned by the
 // pure plan_reload() (app/reload_plan.h) and applied here. run_player() (run_loop.h) is the
 // entry point; it builds a Player and runs it.
 #pragma once
