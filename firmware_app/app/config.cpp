@@ -1,7 +1,10 @@
 // config.cpp: reads panolight.toml with toml++ and checks every key against a fixed schema,
-// collecting all problems with their source lines instead of stopping at the first one.
+// collecting all problems with their source lines instead of stopping at the first one (the
+// messages come from the shared kit, scene/toml_kit.h). The [input.*] tables are read through
+// the input backends' key tables (input/backend_keys.h), the same ones `--input` is read through.
 #include "app/config.h"
-#include "app/log.h" // one_line
+#include "input/backend_keys.h"
+#include "scene/toml_kit.h"
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -16,11 +19,8 @@
 namespace pl {
 namespace {
 
-std::string fmt_num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+using tomlkit::fmt_num;
+using tomlkit::TomlCheck;
 
 bool path_exists(const std::string& p) {
     struct stat st;
@@ -38,213 +38,89 @@ std::string resolve(const std::string& base_file, const std::string& p) {
     return dir_of(base_file) + p;
 }
 
-// Reads one file's tables; every problem goes to `errors` as "FILE:LINE: key 'a.b': reason".
-class Reader {
-public:
-    Reader(std::string file, std::vector<std::string>* errors, std::vector<std::string>* warnings)
-        : file_(std::move(file)), errors_(errors), warnings_(warnings) {}
-
-    int error_count() const { return count_; }
-
-    void error(const toml::source_region& where, const std::string& key, const std::string& why) {
-        ++count_;
-        errors_found_.push_back({where.begin.line, line(where) + "key '" + key + "': " + why});
-    }
-    void warn(const toml::source_region& where, const std::string& key, const std::string& why) {
-        // No "warning:" word here: whoever prints it adds the level (PL_WARN).
-        warnings_found_.push_back({where.begin.line, line(where) + "key '" + key + "': " + why});
-    }
-    void parse_error(const toml::source_region& where, const std::string& why) {
-        ++count_;
-        errors_found_.push_back({where.begin.line, line(where) + "syntax: " + why});
-    }
-    // Hands the messages over in line order (they are found table by table).
-    void flush() {
-        auto put = [](std::vector<Found>& found, std::vector<std::string>* to) {
-            std::stable_sort(found.begin(), found.end(),
-                             [](const Found& a, const Found& b) { return a.line < b.line; });
-            // One line each, whatever the file held: a multi-line TOML string quoted in a
-            // message must not split it (found by fuzz_config).
-            if (to) for (Found& f : found) to->push_back(one_line(f.text));
-            found.clear();
-        };
-        put(errors_found_, errors_);
-        put(warnings_found_, warnings_);
-    }
-
-    // Reports every key of `t` that the schema does not know.
-    void check_keys(const toml::table& t, const std::string& prefix,
-                    std::initializer_list<const char*> known) {
-        for (auto&& [k, v] : t) {
-            bool ok = false;
-            for (const char* name : known) ok = ok || k.str() == name;
-            if (!ok) error(k.source(), prefix + std::string(k.str()), "unknown key");
-        }
-    }
-
-    // A sub-table, or null when absent (a non-table there is an error).
-    const toml::table* table(const toml::table& t, const std::string& prefix, const char* name) {
-        const toml::node* n = t.get(name);
-        if (!n) return nullptr;
-        if (!n->is_table()) {
-            error(n->source(), prefix + name, std::string("must be a table, not ") + type_name(*n));
-            return nullptr;
-        }
-        return n->as_table();
-    }
-
-    // A real number (integers are accepted), finite, in [lo, hi]. False when absent or bad.
-    bool number(const toml::table& t, const std::string& prefix, const char* name, double* out,
-                double lo, double hi) {
-        const toml::node* n = t.get(name);
-        if (!n) return false;
-        double v = 0.0;
-        if (n->is_integer()) v = static_cast<double>(n->as_integer()->get());
-        else if (n->is_floating_point()) v = n->as_floating_point()->get();
-        else return type_error(*n, prefix + name, "a number");
-        if (!std::isfinite(v)) {
-            error(n->source(), prefix + name, "must be a finite number, not " + fmt_num(v));
-            return false;
-        }
-        if (v < lo || v > hi) {
-            error(n->source(), prefix + name,
-                  "must be in [" + fmt_num(lo) + ", " + fmt_num(hi) + "], got " + fmt_num(v));
-            return false;
-        }
-        *out = v;
-        return true;
-    }
-
-    bool integer(const toml::table& t, const std::string& prefix, const char* name, int64_t* out,
-                 int64_t lo, int64_t hi) {
-        const toml::node* n = t.get(name);
-        if (!n) return false;
-        if (!n->is_integer()) return type_error(*n, prefix + name, "an integer");
-        const int64_t v = n->as_integer()->get();
-        if (v < lo || v > hi) {
-            error(n->source(), prefix + name,
-                  "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                      std::to_string(v));
-            return false;
-        }
-        *out = v;
-        return true;
-    }
-
-    bool boolean(const toml::table& t, const std::string& prefix, const char* name, bool* out) {
-        const toml::node* n = t.get(name);
-        if (!n) return false;
-        if (!n->is_boolean()) return type_error(*n, prefix + name, "true or false");
-        *out = n->as_boolean()->get();
-        return true;
-    }
-
-    bool string(const toml::table& t, const std::string& prefix, const char* name, std::string* out) {
-        const toml::node* n = t.get(name);
-        if (!n) return false;
-        if (!n->is_string()) return type_error(*n, prefix + name, "a string");
-        *out = n->as_string()->get();
-        return true;
-    }
-
-    bool choice(const toml::table& t, const std::string& prefix, const char* name,
-                std::initializer_list<const char*> choices, std::string* out) {
-        std::string v;
-        if (!string(t, prefix, name, &v)) return false;
-        std::string list;
-        for (const char* c : choices) {
-            if (v == c) {
-                *out = v;
-                return true;
-            }
-            list += list.empty() ? "" : ", ";
-            list += std::string("\"") + c + "\"";
-        }
-        error(t.get(name)->source(), prefix + name, "must be one of " + list + ", got \"" + v + "\"");
-        return false;
-    }
-
-    static const char* type_name(const toml::node& n) {
-        switch (n.type()) {
-        case toml::node_type::table: return "a table";
-        case toml::node_type::array: return "an array";
-        case toml::node_type::string: return "a string";
-        case toml::node_type::integer: return "an integer";
-        case toml::node_type::floating_point: return "a float";
-        case toml::node_type::boolean: return "a boolean";
-        case toml::node_type::date: return "a date";
-        case toml::node_type::time: return "a time";
-        case toml::node_type::date_time: return "a date-time";
-        default: return "nothing";
-        }
-    }
-
-    const std::string& file() const { return file_; }
-
-private:
-    bool type_error(const toml::node& n, const std::string& key, const char* want) {
-        error(n.source(), key, std::string("must be ") + want + ", not " + type_name(n));
-        return false;
-    }
-    std::string line(const toml::source_region& where) const {
-        return file_ + ":" + std::to_string(where.begin.line) + ": ";
-    }
-
-    struct Found {
-        toml::source_index line;
-        std::string text;
-    };
-    std::string file_;
-    std::vector<std::string>* errors_;
-    std::vector<std::string>* warnings_;
-    std::vector<Found> errors_found_, warnings_found_;
-    int count_ = 0;
-};
-
-// "gpiochip0", 17 or "GPIO17": a line is an offset or a name.
-bool gpio_line(Reader& r, const toml::table& t, const std::string& prefix, const char* name,
-               std::string* out) {
-    const toml::node* n = t.get(name);
-    if (!n) return false;
-    if (n->is_integer()) {
-        const int64_t v = n->as_integer()->get();
-        if (v < 0 || v > 1023) {
-            r.error(n->source(), prefix + name, "line offset must be in [0, 1023], got " + std::to_string(v));
-            return false;
-        }
-        *out = std::to_string(v);
-        return true;
-    }
-    if (n->is_string()) {
-        const std::string s = n->as_string()->get();
-        if (s.empty() || s.find_first_of(",= ") != std::string::npos) {
-            r.error(n->source(), prefix + name, "line name must be non-empty without ',', '=' or spaces");
-            return false;
-        }
-        *out = s;
-        return true;
-    }
-    r.error(n->source(), prefix + name,
-            std::string("must be a line offset (integer) or line name (string), not ") + Reader::type_name(*n));
-    return false;
-}
-
-bool spec_value_ok(const std::string& s) { return !s.empty() && s.find_first_of(",") == std::string::npos; }
-
-void warn_missing_device(Reader& r, const toml::table& t, const std::string& key, const char* name,
+void warn_missing_device(TomlCheck& r, const toml::table& t, const std::string& key, const char* name,
                          const std::string& path) {
     if (path.rfind("/dev/", 0) == 0 && !path_exists(path))
         r.warn(t.get(name)->source(), key,
                path + " does not exist now (the run loop reports it when it opens the device)");
 }
 
-std::string hex4(int64_t v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(v));
-    return buf;
+// A TOML value as the value of a backend key: the TOML type its KeyType wants.
+bool toml_key_value(TomlCheck& r, const toml::node& n, const BackendKey& key, const std::string& dotted, KeyValue* out) {
+    switch (key.type) {
+    case KeyType::integer:
+        if (!n.is_integer()) return r.type_error(n, dotted, "an integer");
+        out->number = n.as_integer()->get();
+        return true;
+    case KeyType::flag:
+        if (!n.is_boolean()) return r.type_error(n, dotted, "true or false");
+        out->flag = n.as_boolean()->get();
+        return true;
+    case KeyType::line:
+        if (n.is_integer()) {
+            out->text = std::to_string(n.as_integer()->get());
+            return true;
+        }
+        if (!n.is_string()) return r.type_error(n, dotted, "a line offset (integer) or line name (string)");
+        out->text = n.as_string()->get();
+        return true;
+    default: return tomlkit::get_string(r, n, dotted, &out->text);
+    }
 }
 
-void read_input(Reader& r, const toml::table& root, Config* c) {
+// The value as the file wrote it, for "..., got X": 3, 0x11170, "strong".
+std::string toml_shown(const toml::node& n, const BackendKey& key, const KeyValue& v) {
+    if (key.type == KeyType::integer) {
+        if (!key.hex) return std::to_string(v.number);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "0x%04llx", static_cast<unsigned long long>(v.number));
+        return buf;
+    }
+    return n.is_integer() ? v.text : "\"" + v.text + "\"";
+}
+
+// One [input.BACKEND] table through the backend's key table: the keys, checks, defaults and
+// required keys of the spec string. File keys are relative to the config file and must exist.
+bool read_backend(TomlCheck& r, const toml::table& t, const BackendTable& table, InputChoice* out) {
+    const std::string prefix = std::string("input.") + table.backend + ".";
+    const int errors_before = r.error_count();
+    *out = table.defaults();
+    for (auto&& [k, node] : t) {
+        const std::string name(k.str()), dotted = prefix + name;
+        const BackendKey* key = find_backend_key(table, name);
+        if (!key) {
+            r.fail(k.source().begin.line ? k.source().begin.line : tomlkit::line_of(node), dotted,
+                   "unknown key (allowed here: " + backend_key_list(table) + ")");
+            continue;
+        }
+        KeyValue v;
+        std::string why;
+        if (!toml_key_value(r, node, *key, dotted, &v)) continue;
+        if (key->type == KeyType::file) v.text = resolve(r.file(), v.text);
+        if (!apply_key_value(*key, v, out, &why)) {
+            r.fail(node, dotted, why + ", got " + toml_shown(node, *key, v));
+        } else if (key->type == KeyType::file && !path_exists(v.text)) {
+            r.fail(node, dotted, "no such file: " + v.text);
+        } else if (v.text.rfind("/dev/", 0) == 0 && !path_exists(v.text)) {
+            r.warn(node.source(), dotted, v.text + " does not exist now (the run loop reports it when it opens the device)");
+        }
+    }
+    if (r.error_count() != errors_before) return false;
+    const KeyProblem problem = table.finish(out);
+    if (problem.key.empty()) return true;
+    const toml::node* n = t.get(problem.key);
+    return r.fail(n ? tomlkit::line_of(*n) : tomlkit::line_of(t), prefix + problem.key, problem.reason);
+}
+
+// The key that names the device ("input.hid.path"), so that run's "no such device" names it.
+std::string device_key(const toml::table& t, const BackendTable& table) {
+    const std::string keys = std::string(table.device_keys) + "|";
+    for (size_t i = 0, j; (j = keys.find('|', i)) != std::string::npos; i = j + 1)
+        if (t.get(keys.substr(i, j - i))) return std::string("input.") + table.backend + "." + keys.substr(i, j - i);
+    return "";
+}
+
+void read_input(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* in = r.table(root, "", "input");
     if (!in) return;
     const std::string p = "input.";
@@ -258,13 +134,18 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
     std::string spec;
     const bool has_spec = r.string(*in, p, "spec", &spec);
     if (has_spec) {
-        // Only the form is checked here; the input backend parses the rest when it opens.
+        // The whole spec is read here, through the same key tables as --input (devices are
+        // opened by the run loop).
         static const char* prefixes[] = {"gpio:", "hid:", "evdev:", "mock:"};
         bool ok = spec == "auto" || spec == "keyboard";
         for (const char* pre : prefixes) ok = ok || (spec.rfind(pre, 0) == 0 && spec.size() > std::string(pre).size());
+        InputChoice choice;
+        std::string why;
         if (!ok) {
             r.error(in->get("spec")->source(), p + "spec",
                     "must be auto, keyboard, gpio:..., hid:..., evdev:... or mock:FILE, got \"" + spec + "\"");
+        } else if (spec != "auto" && !parse_input_choice(spec, &choice, &why)) {
+            r.error(in->get("spec")->source(), p + "spec", why);
         } else {
             c->input.spec = spec;
             c->input.spec_key = p + "spec";
@@ -277,117 +158,20 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
                     "give either input.spec or input.backend with its table, not both");
     }
 
-    // The structured tables. Each one is checked when present, and used when backend names it.
+    // The structured tables, read through the backends' key tables (input/backend_keys.h), the
+    // same ones the --input spec string is read through. Each is checked when present, and used
+    // when input.backend names it.
     const toml::table* gpio = r.table(*in, p, "gpio");
     const toml::table* hid = r.table(*in, p, "hid");
     const toml::table* evdev = r.table(*in, p, "evdev");
     const toml::table* mock = r.table(*in, p, "mock");
-    if (gpio) {
-        const std::string g = "input.gpio.";
-        r.check_keys(*gpio, g, {"chip", "a", "b", "sw", "steps", "rest", "debounce_us", "sw_active", "reverse"});
-        std::string chip, a, b, sw, rest, sw_active;
-        int64_t steps = -1, debounce = -1;
-        bool reverse = false;
-        if (!gpio->get("chip")) {
-            r.error(gpio->source(), g + "chip", "missing (a gpiochip label such as \"pinctrl-bcm2711\", or a /dev path)");
-        } else if (r.string(*gpio, g, "chip", &chip)) {
-            if (!spec_value_ok(chip)) r.error(gpio->get("chip")->source(), g + "chip", "must be non-empty without ','");
-            else warn_missing_device(r, *gpio, g + "chip", "chip", chip);
-        }
-        const bool has_a = gpio_line(r, *gpio, g, "a", &a);
-        const bool has_b = gpio_line(r, *gpio, g, "b", &b);
-        if (!gpio->get("a")) r.error(gpio->source(), g + "a", "missing (the encoder's A line)");
-        if (!gpio->get("b")) r.error(gpio->source(), g + "b", "missing (the encoder's B line)");
-        const bool has_sw = gpio_line(r, *gpio, g, "sw", &sw);
-        if (has_a && has_b && a == b) r.error(gpio->get("b")->source(), g + "b", "must differ from a");
-        if (has_sw && ((has_a && sw == a) || (has_b && sw == b)))
-            r.error(gpio->get("sw")->source(), g + "sw", "must differ from a and b");
-        if (r.integer(*gpio, g, "steps", &steps, 1, 4) && steps == 3) {
-            r.error(gpio->get("steps")->source(), g + "steps", "must be 4, 2 or 1 (edges per detent)");
-            steps = -1;
-        }
-        const bool has_rest = r.choice(*gpio, g, "rest", {"00", "11"}, &rest);
-        r.integer(*gpio, g, "debounce_us", &debounce, 0, 1000000);
-        const bool has_active = r.choice(*gpio, g, "sw_active", {"low", "high"}, &sw_active);
-        const bool has_reverse = r.boolean(*gpio, g, "reverse", &reverse);
-        std::string built = "gpio:chip=" + chip + ",a=" + a + ",b=" + b;
-        if (has_sw) built += ",sw=" + sw;
-        if (steps > 0) built += ",steps=" + std::to_string(steps);
-        if (has_rest) built += ",rest=" + rest;
-        if (debounce >= 0) built += ",debounce_us=" + std::to_string(debounce);
-        if (has_active) built += ",sw_active=" + sw_active;
-        if (has_reverse) built += std::string(",reverse=") + (reverse ? "1" : "0");
-        if (backend == "gpio") {
-            c->input.spec = built;
-            c->input.spec_key = g + "chip";
-        }
-    }
-    if (hid) {
-        const std::string h = "input.hid.";
-        r.check_keys(*hid, h, {"vid", "pid", "usage", "path", "per_detent"});
-        int64_t vid = -1, pid = -1, per_detent = -1;
-        std::string usage, path;
-        r.integer(*hid, h, "vid", &vid, 0, 0xffff);
-        r.integer(*hid, h, "pid", &pid, 0, 0xffff);
-        r.choice(*hid, h, "usage", {"radial", "consumer", "shuttle"}, &usage);
-        r.integer(*hid, h, "per_detent", &per_detent, 1, 1000000);
-        if (r.string(*hid, h, "path", &path)) {
-            if (!spec_value_ok(path)) r.error(hid->get("path")->source(), h + "path", "must be non-empty without ','");
-            else warn_missing_device(r, *hid, h + "path", "path", path);
-        }
-        if (!hid->get("vid") && !hid->get("pid") && !hid->get("usage") && !hid->get("path"))
-            r.error(hid->source(), h + "vid", "missing: give vid/pid, usage or path");
-        std::string built = "hid:";
-        std::string sep;
-        auto add = [&](const std::string& kv) { built += sep + kv; sep = ","; };
-        if (vid >= 0) add("vid=" + hex4(vid));
-        if (pid >= 0) add("pid=" + hex4(pid));
-        if (!usage.empty()) add("usage=" + usage);
-        if (!path.empty()) add("path=" + path);
-        if (per_detent > 0) add("per_detent=" + std::to_string(per_detent));
-        if (backend == "hid") {
-            c->input.spec = built;
-            // The key that names the device: the path when given, else the first id given.
-            c->input.spec_key = h + (hid->get("path") ? "path" : hid->get("vid") ? "vid" : hid->get("pid") ? "pid" : "usage");
-        }
-    }
-    if (evdev) {
-        const std::string e = "input.evdev.";
-        r.check_keys(*evdev, e, {"device", "name", "grab"});
-        std::string device, name;
-        const bool has_device = r.string(*evdev, e, "device", &device);
-        const bool has_name = r.string(*evdev, e, "name", &name);
-        if (has_device) {
-            if (device.empty() || device[0] != '/' || device.find(',') != std::string::npos)
-                r.error(evdev->get("device")->source(), e + "device", "must be an absolute path such as /dev/input/by-id/...-event-mouse");
-            else warn_missing_device(r, *evdev, e + "device", "device", device);
-        }
-        if (has_name && !spec_value_ok(name)) r.error(evdev->get("name")->source(), e + "name", "must be non-empty without ','");
-        if (evdev->get("device") && evdev->get("name"))
-            r.error(evdev->get("name")->source(), e + "name", "give either device or name, not both");
-        else if (!evdev->get("device") && !evdev->get("name"))
-            r.error(evdev->source(), e + "device", "missing: give device (a path) or name (part of the device's name)");
-        r.boolean(*evdev, e, "grab", &c->input.grab);
-        if (backend == "evdev") {
-            c->input.spec = has_device ? "evdev:" + device : "evdev:name=" + name;
-            c->input.spec_key = e + (has_device ? "device" : "name");
-        }
-    }
-    if (mock) {
-        const std::string m = "input.mock.";
-        r.check_keys(*mock, m, {"file"});
-        std::string file;
-        if (r.string(*mock, m, "file", &file)) {
-            file = resolve(r.file(), file);
-            if (file.empty() || !path_exists(file))
-                r.error(mock->get("file")->source(), m + "file", "no such file: " + file);
-        } else if (!mock->get("file")) {
-            r.error(mock->source(), m + "file", "missing (the mock script)");
-        }
-        if (backend == "mock") {
-            c->input.spec = "mock:" + file;
-            c->input.spec_key = m + "file";
-        }
+    for (const BackendTable& table : backend_tables()) {
+        const toml::table* t = (*in)[table.backend].as_table(); // a non-table was reported above
+        InputChoice choice;
+        if (!t || !read_backend(r, *t, table, &choice) || backend != table.backend) continue;
+        c->input.spec = input_spec_string(choice);
+        c->input.spec_key = device_key(*t, table);
+        if (backend == "evdev") c->input.grab = choice.evdev.grab;
     }
     struct Named { const char* name; const toml::table* t; };
     for (Named n : {Named{"gpio", gpio}, Named{"hid", hid}, Named{"evdev", evdev}, Named{"mock", mock}}) {
@@ -404,7 +188,7 @@ void read_input(Reader& r, const toml::table& root, Config* c) {
     }
 }
 
-void read_display(Reader& r, const toml::table& root, Config* c) {
+void read_display(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* d = r.table(root, "", "display");
     if (!d) return;
     const std::string p = "display.";
@@ -433,7 +217,7 @@ void read_display(Reader& r, const toml::table& root, Config* c) {
 }
 
 // "HH:MM" / "HH:MM:SS" strings or a TOML local time, to minutes after midnight.
-bool read_clock(Reader& r, const toml::table& t, const std::string& key, const char* name, double* out) {
+bool read_clock(TomlCheck& r, const toml::table& t, const std::string& key, const char* name, double* out) {
     const toml::node* n = t.get(name);
     if (!n) return false;
     int hh = -1, mm = -1;
@@ -449,7 +233,7 @@ bool read_clock(Reader& r, const toml::table& t, const std::string& key, const c
         if (got == 2 || got == 3) ss = sec;
         else hh = -1;
     } else {
-        r.error(n->source(), key, std::string("must be a time \"HH:MM\", not ") + Reader::type_name(*n));
+        r.error(n->source(), key, std::string("must be a time \"HH:MM\", not ") + tomlkit::type_name(*n));
         return false;
     }
     if (hh < 0 || hh > 23 || mm < 0 || mm > 59 || ss < 0.0 || ss >= 60.0) {
@@ -467,7 +251,7 @@ bool real_date(int y, int m, int d) {
     return d <= (m == 2 && leap ? 29 : days[m - 1]);
 }
 
-void read_location(Reader& r, const toml::table& root, Config* c) {
+void read_location(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* l = r.table(root, "", "location");
     if (!l) return;
     const std::string p = "location.";
@@ -502,7 +286,7 @@ void read_location(Reader& r, const toml::table& root, Config* c) {
                 ok = std::sscanf(v.c_str(), "%d-%d-%d%c", &y, &m, &d, &tail) == 3;
             }
         } else {
-            r.error(n->source(), p + "date", std::string("must be a date (2026-06-21 or \"today\"), not ") + Reader::type_name(*n));
+            r.error(n->source(), p + "date", std::string("must be a date (2026-06-21 or \"today\"), not ") + tomlkit::type_name(*n));
             return;
         }
         if (!ok || !real_date(y, m, d)) {
@@ -513,7 +297,7 @@ void read_location(Reader& r, const toml::table& root, Config* c) {
     }
 }
 
-void read_knob(Reader& r, const toml::table& root, Config* c) {
+void read_knob(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* k = r.table(root, "", "knob");
     if (!k) return;
     const std::string p = "knob.";
@@ -553,7 +337,7 @@ void read_knob(Reader& r, const toml::table& root, Config* c) {
                 "elevation_min_deg (" + fmt_num(s.elevation_min_deg) + ") must be below elevation_max_deg (" + fmt_num(s.elevation_max_deg) + ")");
 }
 
-void read_demo(Reader& r, const toml::table& root, Config* c) {
+void read_demo(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* d = r.table(root, "", "demo");
     if (!d) return;
     const std::string p = "demo.";
@@ -571,7 +355,7 @@ void read_demo(Reader& r, const toml::table& root, Config* c) {
 }
 
 // [view]: the camera (control/view_follow.h, docs/control.md "The view follows the light").
-void read_view(Reader& r, const toml::table& root, Config* c) {
+void read_view(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* v = r.table(root, "", "view");
     if (!v) return;
     const std::string p = "view.";
@@ -586,7 +370,7 @@ void read_view(Reader& r, const toml::table& root, Config* c) {
     r.number(*v, p, "max_pitch_deg", &s.max_pitch_deg, 0.0, 89.0);
 }
 
-void read_log(Reader& r, const toml::table& root, Config* c) {
+void read_log(TomlCheck& r, const toml::table& root, Config* c) {
     const toml::table* l = r.table(root, "", "log");
     if (!l) return;
     const std::string p = "log.";
@@ -599,15 +383,15 @@ void read_log(Reader& r, const toml::table& root, Config* c) {
 
 bool parse_config(const std::string& text, const std::string& path, Config* out,
                   std::vector<std::string>* errors, std::vector<std::string>* warnings) {
-    Reader r(path, errors, warnings);
+    TomlCheck r(path);
     Config c;
     c.path = path;
     toml::table root;
     try {
         root = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
-        r.parse_error(e.source(), one_line(e.description()));
-        r.flush();
+        r.syntax_error(e);
+        r.flush(errors, warnings);
         return false;
     }
     r.check_keys(root, "", {"scene", "display", "input", "knob", "demo", "location", "view", "log"});
@@ -623,17 +407,17 @@ bool parse_config(const std::string& text, const std::string& path, Config* out,
     read_view(r, root, &c);
     read_log(r, root, &c);
     if (r.error_count() > 0) {
-        r.flush();
+        r.flush(errors, warnings);
         return false;
     }
     // What each key allowed on its own must also hold together (the controller's own check).
     std::string why;
     if (!validate_control_settings(c.control, &why)) {
         r.error(root.source(), "knob", why);
-        r.flush();
+        r.flush(errors, warnings);
         return false;
     }
-    r.flush();
+    r.flush(errors, warnings);
     if (out) *out = c;
     return true;
 }

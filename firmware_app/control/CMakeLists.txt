@@ -4,7 +4,7 @@ add_library(pl_control STATIC controller.cpp solar.cpp scene_light.cpp view_foll
 target_link_libraries(pl_control PUBLIC glm::glm pl_geometry PRIVATE pl_log pl_warnings)
 
 add_library(pl_config STATIC ${CMAKE_CURRENT_SOURCE_DIR}/../app/config.cpp)
-target_link_libraries(pl_config PUBLIC pl_control PRIVATE tomlplusplus::tomlplusplus pl_log pl_warnings)
+target_link_libraries(pl_config PUBLIC pl_control PRIVATE pl_input tomlplusplus::tomlplusplus pl_log pl_warnings)
 
 # The panolight executable (firmware_app/CMakeLists.txt) links pl_config for check-config and run.
 

@@ -2,15 +2,15 @@
 // into a FitInput. Same error shape as the scene loader: "FILE:LINE: key 'fit.x': reason".
 #include <filesystem>
 #include "geometry/fit.h"
-#include "scene/toml_read.h"
+#include "scene/toml_kit.h"
 
 namespace pl {
 namespace {
 
-using namespace tomlread;
+using namespace tomlkit;
 
 // [[x, y], ...] of pixel positions; `min`..`max` of them.
-bool get_points(const Reporter& r, const toml::node& n, const std::string& key, size_t min, size_t max,
+bool get_points(TomlCheck& r, const toml::node& n, const std::string& key, size_t min, size_t max,
                 const char* what, std::vector<FitPoint>* out) {
     const toml::array* a = n.as_array();
     if (!a) return r.fail(line_of(n), key, "expected an array of pixel positions [[x, y], ...]");
@@ -35,13 +35,13 @@ bool get_points(const Reporter& r, const toml::node& n, const std::string& key, 
     return true;
 }
 
-bool get_positive(const Reporter& r, const toml::node& n, const std::string& key, double* out) {
+bool get_positive(TomlCheck& r, const toml::node& n, const std::string& key, double* out) {
     if (!get_number(r, n, key, out)) return false;
     if (!(*out > 0.0)) return r.fail(line_of(n), key, "must be > 0 metres (got " + fmt_num(*out) + ")");
     return true;
 }
 
-bool parse_projection(const Reporter& r, const toml::table& t, FitInput* out) {
+bool parse_projection(TomlCheck& r, const toml::table& t, FitInput* out) {
     const toml::node* proj = t.get("projection");
     if (!proj) return r.fail(line_of(t), "fit.projection", "missing (\"cylindrical\" or \"equirectangular\")");
     std::string name;
@@ -66,7 +66,7 @@ bool parse_projection(const Reporter& r, const toml::table& t, FitInput* out) {
     return true;
 }
 
-bool parse_windows(const Reporter& r, const toml::table& t, FitInput* out) {
+bool parse_windows(TomlCheck& r, const toml::table& t, FitInput* out) {
     const toml::node* wn = t.get("window");
     if (!wn) return r.fail(line_of(t), "fit.window", "missing: mark at least one window ([[fit.window]] corners)");
     const toml::array* warr = wn->as_array();
@@ -88,7 +88,7 @@ bool parse_windows(const Reporter& r, const toml::table& t, FitInput* out) {
     return true;
 }
 
-bool parse_fit_table(const Reporter& r, const toml::table& t, const std::string& path, FitInput* out) {
+bool parse_fit_table(TomlCheck& r, const toml::table& t, const std::string& path, FitInput* out) {
     if (!check_keys(r, t, "fit.", {"image", "projection", "top", "bottom", "camera_height", "floor_corners",
                                    "ceiling_corners", "ceiling_height", "window"}))
         return false;
@@ -130,19 +130,7 @@ bool parse_fit_table(const Reporter& r, const toml::table& t, const std::string&
     return parse_windows(r, t, out);
 }
 
-} // namespace
-
-bool parse_fit_points(const std::string& text, const std::string& path, FitInput* out, std::string* error) {
-    const Reporter r{path, error};
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-        if (error)
-            *error = path + ":" + std::to_string(e.source().begin.line ? e.source().begin.line : 1) +
-                     ": TOML syntax error: " + one_line(e.description());
-        return false;
-    }
+bool read_fit(TomlCheck& r, const toml::table& root, const std::string& path, FitInput* out) {
     if (!check_keys(r, root, "", {"fit"})) return false;
     const toml::node* fit = root.get("fit");
     if (!fit) return r.fail(1, "fit", "missing table [fit]");
@@ -152,6 +140,20 @@ bool parse_fit_points(const std::string& text, const std::string& path, FitInput
     if (!parse_fit_table(r, *fit->as_table(), path, &in)) return false;
     *out = std::move(in);
     return true;
+}
+
+} // namespace
+
+bool parse_fit_points(const std::string& text, const std::string& path, FitInput* out, std::string* error) {
+    TomlCheck r(path);
+    bool ok = false;
+    try {
+        ok = read_fit(r, toml::parse(text, path), path, out);
+    } catch (const toml::parse_error& e) {
+        r.syntax_error(e);
+    }
+    if (!ok && error) *error = r.first_error();
+    return ok;
 }
 
 } // namespace pl

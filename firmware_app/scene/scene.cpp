@@ -13,7 +13,7 @@
 #include <string_view>
 #include <toml++/toml.h>
 #include "geometry/room_box.h"
-#include "scene/toml_read.h"
+#include "scene/toml_kit.h"
 
 namespace pl {
 
@@ -40,9 +40,9 @@ glm::dvec3 sun_direction(double azimuth_deg, double elevation_deg) {
 
 namespace {
 
-using namespace tomlread;
+using namespace tomlkit;
 
-const toml::table* get_table(const Reporter& r, const toml::table& root, const std::string& key, bool required,
+const toml::table* get_table(TomlCheck& r, const toml::table& root, const std::string& key, bool required,
                              bool* ok) {
     const toml::node* n = root.get(key);
     *ok = true;
@@ -55,7 +55,7 @@ const toml::table* get_table(const Reporter& r, const toml::table& root, const s
     return t;
 }
 
-bool parse_panorama(const Reporter& r, const toml::table& t, const std::string& scene_path, bool check_image,
+bool parse_panorama(TomlCheck& r, const toml::table& t, const std::string& scene_path, bool check_image,
                     Panorama* out) {
     if (!check_keys(r, t, "panorama.", {"image", "projection", "top", "bottom", "yaw_deg"})) return false;
     if (const toml::node* yaw = t.get("yaw_deg")) {
@@ -113,7 +113,7 @@ bool parse_panorama(const Reporter& r, const toml::table& t, const std::string& 
     return true;
 }
 
-bool parse_room(const Reporter& r, const toml::table& t, Room* out) {
+bool parse_room(TomlCheck& r, const toml::table& t, Room* out) {
     if (!check_keys(r, t, "room.", {"min", "max"})) return false;
     const toml::node* mn = t.get("min");
     const toml::node* mx = t.get("max");
@@ -140,7 +140,7 @@ bool parse_room(const Reporter& r, const toml::table& t, Room* out) {
     return true;
 }
 
-bool parse_window(const Reporter& r, const toml::table& t, const std::string& key, const Room& room, Window* out) {
+bool parse_window(TomlCheck& r, const toml::table& t, const std::string& key, const Room& room, Window* out) {
     if (!check_keys(r, t, key + ".", {"corners"})) return false;
     const std::string ckey = key + ".corners";
     const toml::node* cn = t.get("corners");
@@ -237,7 +237,7 @@ bool parse_window(const Reporter& r, const toml::table& t, const std::string& ke
     return true;
 }
 
-bool parse_light(const Reporter& r, const toml::table& t, Light* out) {
+bool parse_light(TomlCheck& r, const toml::table& t, Light* out) {
     if (!check_keys(r, t, "light.", {"type", "azimuth_deg", "elevation_deg", "position"})) return false;
     const toml::node* type = t.get("type");
     if (!type) return r.fail(line_of(t), "light.type", "missing (\"sun\" or \"point\")");
@@ -268,23 +268,8 @@ bool parse_light(const Reporter& r, const toml::table& t, Light* out) {
     return r.fail(line_of(*type), "light.type", "unknown light type '" + name + "' (expected \"sun\" or \"point\")");
 }
 
-} // namespace
-
-bool parse_scene(const std::string& text, const std::string& path, Scene* out, std::string* error,
-                 bool check_image) {
-    const Reporter r{path, error};
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-        if (error) {
-            std::ostringstream s;
-            s << path << ':' << (e.source().begin.line ? e.source().begin.line : 1)
-              << ": TOML syntax error: " << one_line(e.description());
-            *error = s.str();
-        }
-        return false;
-    }
+// The scene's tables, in file order; stops at the first problem (recorded in r).
+bool read_scene(TomlCheck& r, const toml::table& root, const std::string& path, bool check_image, Scene* out) {
     Scene scene;
     scene.path = path;
     if (!check_keys(r, root, "", {"panorama", "room", "window", "light"})) return false;
@@ -311,6 +296,22 @@ bool parse_scene(const std::string& text, const std::string& path, Scene* out, s
     if (light && !parse_light(r, *light, &scene.light)) return false;
     *out = std::move(scene);
     return true;
+}
+
+} // namespace
+
+bool parse_scene(const std::string& text, const std::string& path, Scene* out, std::string* error,
+                 bool check_image) {
+    TomlCheck r(path);
+    bool ok = false;
+    try {
+        const toml::table root = toml::parse(text, path);
+        ok = read_scene(r, root, path, check_image, out);
+    } catch (const toml::parse_error& e) {
+        r.syntax_error(e);
+    }
+    if (!ok && error) *error = r.first_error();
+    return ok;
 }
 
 bool load_scene(const std::string& path, Scene* out, std::string* error) {

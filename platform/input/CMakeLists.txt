@@ -2,6 +2,7 @@
 # each device backend is built when its library was found (see the top-level CMakeLists).
 add_library(pl_input STATIC
   input_spec.cpp
+  backend_keys.cpp
   quadrature.cpp
   hid_descriptor.cpp
   evdev_translate.cpp

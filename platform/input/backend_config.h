@@ -1,5 +1,6 @@
-// backend_config.h: each backend's settings, parsed from its spec string by pure functions so
-// that spec errors are tested without devices. Internal to pl_input (and its tests).
+// backend_config.h: each backend's typed settings. They are read from a spec string or a config
+// table through the key tables of backend_keys.h (pure functions, so errors are tested without
+// devices); the backends' constructors take them.
 #pragma once
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@ struct GpioConfig {
     std::string a, b, sw;  // line names or decimal offsets; sw empty: no button
     GpioBias bias = GpioBias::as_is; // bias=pull-up|pull-down|disable: the SoC's own resistors
     EncoderConfig encoder;
+    bool operator==(const GpioConfig&) const = default;
 };
 
 struct HidConfig {
@@ -24,11 +26,14 @@ struct HidConfig {
     HidKnobKind kind = HidKnobKind::automatic;    // usage=...
     std::string path;                             // /dev/hidrawN
     int per_detent = 0;                           // 0: automatic
+    bool operator==(const HidConfig&) const = default;
 };
 
 struct EvdevConfig {
     std::string path;       // /dev/input/eventN
     std::string name;       // or a substring of the device name
+    bool grab = true;       // grab=0: no EVIOCGRAB for this device (InputOptions::grab must allow it too)
+    bool operator==(const EvdevConfig&) const = default;
 };
 
 // Applies one encoder key (steps, rest, debounce_us, sw_active, reverse) to *config.
@@ -37,6 +42,8 @@ struct EvdevConfig {
 bool apply_encoder_option(const std::string& key, const std::string& value, EncoderConfig* config,
                           bool* known, std::string* error);
 
+// One backend's settings from a split spec string (parse_input_choice() in backend_keys.h reads a
+// whole string); errors as parse_input_choice's.
 bool parse_gpio_config(const InputSpec& spec, const InputOptions& options, GpioConfig* out, std::string* error);
 bool parse_hid_config(const InputSpec& spec, HidConfig* out, std::string* error);
 bool parse_evdev_config(const InputSpec& spec, EvdevConfig* out, std::string* error);

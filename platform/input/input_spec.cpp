@@ -1,10 +1,10 @@
-// input_spec.cpp: spec-string parsing ("gpio:chip=...,a=...") and each backend's settings, the
-// CLOCK_MONOTONIC helper, input_event_name(), and open_input()'s dispatch to the backends.
-#include <cerrno>
-#include <cstdlib>
+// input_spec.cpp: spec-string parsing ("gpio:chip=...,a=...") through the backends' key tables
+// (backend_keys.h), the CLOCK_MONOTONIC helper, input_event_name(), and open_input()'s dispatch to
+// the backends.
 #include <ctime>
 
 #include "input/backend_config.h"
+#include "input/backend_keys.h"
 
 namespace pl {
 
@@ -77,203 +77,131 @@ bool parse_input_spec(const std::string& spec, InputSpec* out, std::string* erro
 
 namespace {
 
-bool parse_int(const std::string& text, long min, long max, long* out) {
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 0); // 0x.. accepted
-    if (errno != 0 || *end != '\0' || v < min || v > max) return false;
-    *out = v;
-    return true;
+// One backend's keys from a split spec string, through its table (backend_keys.h). Errors name
+// the item: "gpio spec: key 'steps': '3' must be 4, 2 or 1 (edges per detent)".
+bool parse_backend(const BackendTable& table, const InputSpec& spec, InputChoice* out, std::string* error) {
+    *out = table.defaults();
+    const std::string label = std::string(table.backend) + " spec: ";
+    auto apply = [&](const BackendKey& key, const std::string& text) {
+        KeyValue value;
+        std::string why;
+        if (key_value_from_text(key, text, &value, &why) && apply_key_value(key, value, out, &why)) return true;
+        *error = label + "key '" + key.name + "': '" + text + "' " + why;
+        return false;
+    };
+    if (!spec.arg.empty()) {
+        if (!table.bare_key) {
+            *error = label + "'" + spec.arg + "' is not key=value";
+            return false;
+        }
+        if (!apply(*find_backend_key(table, table.bare_key), spec.arg)) return false;
+    }
+    for (const auto& [name, text] : spec.params) {
+        const BackendKey* key = find_backend_key(table, name);
+        if (!key) {
+            *error = label + "unknown key '" + name + "' (allowed here: " + backend_key_list(table) + ")";
+            return false;
+        }
+        if (!apply(*key, text)) return false;
+    }
+    const KeyProblem problem = table.finish(out);
+    if (problem.key.empty()) return true;
+    *error = label + "key '" + problem.key + "': " + problem.reason;
+    return false;
+}
+
+bool parse_kind(const char* kind, const InputSpec& spec, InputChoice* out, std::string* error) {
+    return parse_backend(*find_backend_table(kind), spec, out, error);
 }
 
 } // namespace
 
+bool parse_input_choice(const std::string& spec_text, InputChoice* out, std::string* error) {
+    InputSpec spec;
+    if (!parse_input_spec(spec_text, &spec, error)) return false;
+    if (spec.kind == "keyboard") {
+        if (!spec.arg.empty() || !spec.params.empty()) {
+            *error = "input spec '" + spec_text + "': keyboard takes no options";
+            return false;
+        }
+        *out = InputChoice{};
+        out->backend = "keyboard";
+        return true;
+    }
+    const BackendTable* table = find_backend_table(spec.kind);
+    if (!table) {
+        *error = "input spec '" + spec_text + "': unknown backend '" + spec.kind + "' (gpio, hid, evdev, keyboard, mock)";
+        return false;
+    }
+    return parse_backend(*table, spec, out, error);
+}
+
 bool apply_encoder_option(const std::string& key, const std::string& value, EncoderConfig* c, bool* known,
                           std::string* error) {
-    *known = true;
-    long v = 0;
-    if (key == "steps") {
-        if (!parse_int(value, 1, 4, &v) || v == 3) {
-            *error = "key 'steps': '" + value + "' must be 4, 2 or 1 (edges per detent)";
-            return false;
-        }
-        c->quadrature.edges_per_detent = int(v);
-    } else if (key == "rest") {
-        if (value != "00" && value != "11") {
-            *error = "key 'rest': '" + value + "' must be 00 or 11 (AB levels at a detent)";
-            return false;
-        }
-        c->quadrature.rest_state = value == "00" ? 0 : 3;
-    } else if (key == "debounce_us") {
-        if (!parse_int(value, 0, 1'000'000, &v)) {
-            *error = "key 'debounce_us': '" + value + "' must be 0..1000000";
-            return false;
-        }
-        c->debounce_ns = int64_t(v) * 1000;
-    } else if (key == "sw_active") {
-        if (value != "low" && value != "high") {
-            *error = "key 'sw_active': '" + value + "' must be low or high";
-            return false;
-        }
-        c->button_active_low = value == "low";
-    } else if (key == "reverse") {
-        if (value != "0" && value != "1") {
-            *error = "key 'reverse': '" + value + "' must be 0 or 1";
-            return false;
-        }
-        c->quadrature.reverse = value == "1";
-    } else {
-        *known = false;
+    // The encoder's own keys of the gpio table (the mock script's `device encoder` line takes them).
+    *known = key == "steps" || key == "rest" || key == "debounce_us" || key == "sw_active" || key == "reverse";
+    if (!*known) return true;
+    const BackendKey& k = *find_backend_key(*find_backend_table("gpio"), key);
+    InputChoice choice;
+    choice.gpio.encoder = *c;
+    KeyValue v;
+    std::string why;
+    if (!key_value_from_text(k, value, &v, &why) || !apply_key_value(k, v, &choice, &why)) {
+        *error = "key '" + key + "': '" + value + "' " + why;
+        return false;
     }
+    *c = choice.gpio.encoder;
     return true;
 }
 
 bool parse_gpio_config(const InputSpec& spec, const InputOptions& options, GpioConfig* out, std::string* error) {
-    *out = GpioConfig{};
+    InputChoice c;
+    if (!parse_kind("gpio", spec, &c, error)) return false;
+    *out = c.gpio;
     out->encoder.long_press_ns = int64_t(options.long_press_ms) * 1'000'000;
-    if (!spec.arg.empty()) {
-        *error = "gpio spec: '" + spec.arg + "' is not key=value";
-        return false;
-    }
-    for (const auto& [key, value] : spec.params) {
-        bool known = false;
-        std::string e;
-        if (!apply_encoder_option(key, value, &out->encoder, &known, &e)) {
-            *error = "gpio spec: " + e;
-            return false;
-        }
-        if (known) continue;
-        if (value.empty()) {
-            *error = "gpio spec: key '" + key + "' has no value";
-            return false;
-        }
-        if (key == "chip") out->chip = value;
-        else if (key == "a") out->a = value;
-        else if (key == "b") out->b = value;
-        else if (key == "sw") out->sw = value;
-        else if (key == "bias") {
-            if (value == "pull-up") out->bias = GpioBias::pull_up;
-            else if (value == "pull-down") out->bias = GpioBias::pull_down;
-            else if (value == "disable") out->bias = GpioBias::disable;
-            else if (value == "as-is") out->bias = GpioBias::as_is;
-            else {
-                *error = "gpio spec: key 'bias': '" + value + "' must be pull-up, pull-down, disable or as-is";
-                return false;
-            }
-        } else {
-            *error = "gpio spec: unknown key '" + key +
-                     "' (chip, a, b, sw, steps, rest, debounce_us, sw_active, reverse, bias)";
-            return false;
-        }
-    }
-    for (const char* need : {"chip", "a", "b"}) {
-        if (!spec.find(need)) {
-            *error = std::string("gpio spec: key '") + need + "' is required";
-            return false;
-        }
-    }
-    out->encoder.has_button = !out->sw.empty();
     return true;
 }
 
 bool parse_hid_config(const InputSpec& spec, HidConfig* out, std::string* error) {
-    *out = HidConfig{};
-    if (!spec.arg.empty()) {
-        *error = "hid spec: '" + spec.arg + "' is not key=value";
-        return false;
-    }
-    for (const auto& [key, value] : spec.params) {
-        long v = 0;
-        if (key == "vid" || key == "pid") {
-            if (!parse_int(value, 0, 0xFFFF, &v)) {
-                *error = "hid spec: key '" + key + "': '" + value + "' must be 0x0000..0xffff";
-                return false;
-            }
-            (key == "vid" ? out->vid : out->pid) = int(v);
-        } else if (key == "usage") {
-            if (!parse_hid_knob_kind(value, &out->kind) || out->kind == HidKnobKind::automatic) {
-                *error = "hid spec: key 'usage': '" + value + "' must be radial, consumer or shuttle";
-                return false;
-            }
-        } else if (key == "path") {
-            out->path = value;
-        } else if (key == "per_detent") {
-            if (!parse_int(value, 1, 1'000'000, &v)) {
-                *error = "hid spec: key 'per_detent': '" + value + "' must be 1..1000000";
-                return false;
-            }
-            out->per_detent = int(v);
-        } else {
-            *error = "hid spec: unknown key '" + key + "' (vid, pid, usage, path, per_detent)";
-            return false;
-        }
-    }
-    if (out->vid < 0 && out->pid < 0 && out->kind == HidKnobKind::automatic && out->path.empty()) {
-        *error = "hid spec: give vid=/pid=, usage= or path=";
-        return false;
-    }
-    if (out->kind == HidKnobKind::automatic && out->vid == kShuttleXpressVid && out->pid == kShuttleXpressPid)
-        out->kind = HidKnobKind::shuttle;
+    InputChoice c;
+    if (!parse_kind("hid", spec, &c, error)) return false;
+    *out = c.hid;
     return true;
 }
 
 bool parse_evdev_config(const InputSpec& spec, EvdevConfig* out, std::string* error) {
-    *out = EvdevConfig{};
-    out->path = spec.arg;
-    for (const auto& [key, value] : spec.params) {
-        if (key == "name" && !value.empty()) out->name = value;
-        else if (key == "path" && !value.empty()) out->path = value;
-        else {
-            *error = "evdev spec: unknown or empty key '" + key + "' (a /dev/input/eventN path or name=SUBSTRING)";
-            return false;
-        }
-    }
-    if (out->path.empty() == out->name.empty()) {
-        *error = "evdev spec: give either a /dev/input/eventN path or name=SUBSTRING";
-        return false;
-    }
+    InputChoice c;
+    if (!parse_kind("evdev", spec, &c, error)) return false;
+    *out = c.evdev;
     return true;
 }
 
-std::unique_ptr<InputBackend> open_input(const std::string& spec_text, const InputOptions& options, std::string* error) {
-    InputSpec spec;
-    if (!parse_input_spec(spec_text, &spec, error)) return nullptr;
+std::unique_ptr<InputBackend> open_input(const InputChoice& choice, const InputOptions& options, std::string* error) {
     if (options.reopen_interval_ms <= 0 || options.reopen_interval_ms > 1000) {
         *error = "input: reopen interval must be 1..1000 ms";
         return nullptr;
     }
-    if (spec.kind == "gpio") {
-        GpioConfig config;
-        if (!parse_gpio_config(spec, options, &config, error)) return nullptr;
+    if (choice.backend == "gpio") {
+        GpioConfig config = choice.gpio;
+        config.encoder.long_press_ns = int64_t(options.long_press_ms) * 1'000'000;
         return open_gpio_input(config, options, error);
     }
-    if (spec.kind == "hid") {
-        HidConfig config;
-        if (!parse_hid_config(spec, &config, error)) return nullptr;
-        return open_hid_input(config, options, error);
+    if (choice.backend == "hid") return open_hid_input(choice.hid, options, error);
+    if (choice.backend == "evdev") {
+        InputOptions o = options;
+        o.grab = options.grab && choice.evdev.grab; // the spec's grab=0 turns it off for this device
+        return open_evdev_input(choice.evdev, o, error);
     }
-    if (spec.kind == "evdev") {
-        EvdevConfig config;
-        if (!parse_evdev_config(spec, &config, error)) return nullptr;
-        return open_evdev_input(config, options, error);
-    }
-    if (spec.kind == "keyboard") {
-        if (!spec.arg.empty() || !spec.params.empty()) {
-            *error = "input spec '" + spec_text + "': keyboard takes no options";
-            return nullptr;
-        }
-        return open_keyboard_input(options);
-    }
-    if (spec.kind == "mock") {
-        if (spec.arg.empty()) {
-            *error = "input spec '" + spec_text + "': mock needs a file (mock:FILE)";
-            return nullptr;
-        }
-        return open_mock_input(spec.arg, options, error);
-    }
-    *error = "input spec '" + spec_text + "': unknown backend '" + spec.kind + "' (gpio, hid, evdev, keyboard, mock)";
+    if (choice.backend == "keyboard") return open_keyboard_input(options);
+    if (choice.backend == "mock") return open_mock_input(choice.mock_file, options, error);
+    *error = "input: unknown backend '" + choice.backend + "' (gpio, hid, evdev, keyboard, mock)";
     return nullptr;
+}
+
+std::unique_ptr<InputBackend> open_input(const std::string& spec_text, const InputOptions& options, std::string* error) {
+    InputChoice choice;
+    if (!parse_input_choice(spec_text, &choice, error)) return nullptr;
+    return open_input(choice, options, error);
 }
 
 } // namespace pl

@@ -15,6 +15,7 @@ struct QuadratureConfig {
     int edges_per_detent = 4; // 4: full cycle per detent, 2: half, 1: quarter (every edge)
     int rest_state = 3;       // AB at a detent: 0 (00) or 3 (11); half-step rests on both
     bool reverse = false;     // swap the direction (A and B wired the other way round)
+    bool operator==(const QuadratureConfig&) const = default;
 };
 bool valid_quadrature_config(const QuadratureConfig& config);
 
@@ -125,6 +126,7 @@ struct EncoderConfig {
     // The caller reads the button line when a debounce window ends (button_needs_read /
     // button_level); without it the last edge seen is taken as the level (ButtonDebouncer).
     bool button_read_at_window_end = false;
+    bool operator==(const EncoderConfig&) const = default;
 };
 
 // A, B and SW line edges -> InputEvents. Shared by the gpio backend and the mock's `gpio` lines.

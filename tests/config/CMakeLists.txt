@@ -2,8 +2,8 @@
 if(NOT TARGET pl_config)
   return()
 endif()
-add_executable(test_config test_config.cpp)
-target_link_libraries(test_config PRIVATE pl_config pl_warnings GTest::gtest_main)
+add_executable(test_config test_config.cpp test_input_keys.cpp)
+target_link_libraries(test_config PRIVATE pl_config pl_input pl_warnings GTest::gtest_main)
 target_compile_definitions(test_config PRIVATE
   PANOLIGHT_DEFAULT_CONFIG="${CMAKE_SOURCE_DIR}/content/panolight.toml"
   PANOLIGHT_CONFIG_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -146,12 +146,12 @@ TEST(Config, EachKindOfMistakeNamesFileLineAndKey) {
         {"[input]\nlong_press_ms = 5\n", "t.toml:2: key 'input.long_press_ms': must be in [100, 10000], got 5"},
         {"[input.gpio]\nchip = \"gpiochip0\"\na = 17\n", "t.toml:1: key 'input.gpio.b': missing"},
         {"[input.gpio]\nchip = \"gpiochip0\"\na = 17\nb = 17\n", "t.toml:4: key 'input.gpio.b': must differ from a"},
-        {"[input.gpio]\nchip = \"gpiochip0\"\na = -1\nb = 2\n", "t.toml:3: key 'input.gpio.a': line offset must be in [0, 1023], got -1"},
+        {"[input.gpio]\nchip = \"gpiochip0\"\na = -1\nb = 2\n", "t.toml:3: key 'input.gpio.a': must be a line name (non-empty, without ',') or a line offset in [0, 1023], got -1"},
         {"[input.gpio]\nchip = \"gpiochip0\"\na = 1.5\nb = 2\n", "t.toml:3: key 'input.gpio.a': must be a line offset (integer) or line name (string), not a float"},
         {"[input.gpio]\na = 1\nb = 2\n", "t.toml:1: key 'input.gpio.chip': missing"},
         {"[input.gpio]\nchip = \"c\"\na = 1\nb = 2\nsteps = 3\n", "t.toml:5: key 'input.gpio.steps': must be 4, 2 or 1"},
         {"[input.gpio]\nchip = \"c\"\na = 1\nb = 2\nwires = 3\n", "t.toml:5: key 'input.gpio.wires': unknown key"},
-        {"[input.hid]\nvid = 70000\n", "t.toml:2: key 'input.hid.vid': must be in [0, 65535], got 70000"},
+        {"[input.hid]\nvid = 70000\n", "t.toml:2: key 'input.hid.vid': must be in [0x0000, 0xffff], got 0x11170"},
         {"[input.hid]\nper_detent = 2\n", "t.toml:1: key 'input.hid.vid': missing: give vid/pid, usage or path"},
         {"[input.evdev]\ndevice = \"event3\"\n", "t.toml:2: key 'input.evdev.device': must be an absolute path"},
         {"[input.evdev]\ngrab = true\n", "t.toml:1: key 'input.evdev.device': missing"},
@@ -171,7 +171,7 @@ TEST(Config, SyntaxErrorNamesItsLine) {
     const Result r = parse("[display]\nwidth = 100\nheight = = 3\n");
     EXPECT_FALSE(r.ok);
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0].rfind("/etc/panolight/t.toml:3: syntax: ", 0), 0u) << r.errors[0];
+    EXPECT_EQ(r.errors[0].rfind("/etc/panolight/t.toml:3: TOML syntax error: ", 0), 0u) << r.errors[0];
 }
 
 TEST(Config, AllProblemsAreCollectedInOnePass) {
@@ -181,7 +181,7 @@ TEST(Config, AllProblemsAreCollectedInOnePass) {
     ASSERT_EQ(errors.size(), 4u) << joined(errors);
     const std::string f = std::string(PANOLIGHT_CONFIG_TEST_DIR) + "/bad.toml:";
     EXPECT_EQ(errors[0], f + "5: key 'display.width': must be an integer, not a string");
-    EXPECT_EQ(errors[1], f + "9: key 'knob.degres_per_detent': unknown key");
+    EXPECT_EQ(errors[1].rfind(f + "9: key 'knob.degres_per_detent': unknown key (allowed here: mode, ", 0), 0u) << errors[1];
     EXPECT_EQ(errors[2], f + "11: key 'knob.elevation_max_deg': elevation_min_deg (50) must be below elevation_max_deg (40)");
     EXPECT_EQ(errors[3], f + "14: key 'location.latitude': must be a finite number, not nan");
 }
@@ -212,7 +212,7 @@ reverse = true
 )");
     ASSERT_TRUE(r.ok) << joined(r.errors);
     EXPECT_EQ(r.config.input.spec,
-              "gpio:chip=pinctrl-bcm2711,a=17,b=GPIO27,sw=22,steps=2,rest=00,debounce_us=1500,sw_active=low,reverse=1");
+              "gpio:chip=pinctrl-bcm2711,a=17,b=GPIO27,sw=22,steps=2,rest=00,debounce_us=1500,reverse=1");
     EXPECT_EQ(r.config.input.long_press_ms, 600);
     EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
 }
@@ -226,7 +226,7 @@ TEST(Config, HidEvdevAndMockTablesBecomeSpecs) {
     EXPECT_EQ(r.config.input.spec, "hid:usage=radial,per_detent=10");
     r = parse("[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"PowerMate\"\ngrab = false\n");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, "evdev:name=PowerMate");
+    EXPECT_EQ(r.config.input.spec, "evdev:name=PowerMate,grab=0");
     EXPECT_FALSE(r.config.input.grab);
     // A relative mock script is found next to the config file.
     r = parse("[input]\nbackend = \"mock\"\n[input.mock]\nfile = \"bad.toml\"\n",

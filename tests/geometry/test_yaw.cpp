@@ -48,7 +48,7 @@ TEST(Yaw, SceneKey) {
     ASSERT_TRUE(parse_scene(base + "yaw_deg = -12.5\n" + rest, "s.toml", &s, &err, false)) << err;
     EXPECT_EQ(s.panorama.frame.yaw_deg, -12.5);
     EXPECT_FALSE(parse_scene(base + "yaw_deg = \"left\"\n" + rest, "s.toml", &s, &err, false));
-    EXPECT_EQ(err, "s.toml:4: key 'panorama.yaw_deg': expected a number, got a string");
+    EXPECT_EQ(err, "s.toml:4: key 'panorama.yaw_deg': must be a number, not a string");
     EXPECT_FALSE(parse_scene(base + "yaw_deg = 400\n" + rest, "s.toml", &s, &err, false));
     EXPECT_EQ(err, "s.toml:4: key 'panorama.yaw_deg': must be within [-360, 360] degrees (got 400)");
     EXPECT_FALSE(parse_scene(base + "yaw_deg = nan\n" + rest, "s.toml", &s, &err, false));

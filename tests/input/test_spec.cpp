@@ -34,7 +34,7 @@ TEST(InputSpec, Gpio) {
     EXPECT_TRUE(c.encoder.button_active_low);
 
     EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1"), InputOptions{}, &c, &e));
-    EXPECT_EQ(e, "gpio spec: key 'b' is required");
+    EXPECT_EQ(e, "gpio spec: key 'b': missing (the encoder's B line)");
     EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,steps=3"), InputOptions{}, &c, &e));
     EXPECT_EQ(e, "gpio spec: key 'steps': '3' must be 4, 2 or 1 (edges per detent)");
     EXPECT_FALSE(parse_gpio_config(spec("gpio:chip=x,a=1,b=2,colour=red"), InputOptions{}, &c, &e));
@@ -64,7 +64,7 @@ TEST(InputSpec, Hid) {
     EXPECT_EQ(e, "hid spec: key 'usage': 'joystick' must be radial, consumer or shuttle");
     EXPECT_FALSE(parse_hid_config(spec("hid:vid=0x10000"), &c, &e));
     EXPECT_FALSE(parse_hid_config(spec("hid"), &c, &e));
-    EXPECT_EQ(e, "hid spec: give vid=/pid=, usage= or path=");
+    EXPECT_EQ(e, "hid spec: key 'vid': missing: give vid/pid, usage or path");
 }
 
 TEST(InputSpec, EvdevAndGeneral) {
