@@ -2,7 +2,6 @@
 // Every rejection is one line "FILE:LINE: key 'a.b': reason" so a user can fix the file
 // without reading code; nothing here throws past load_scene/parse_scene.
 #include "scene/scene.h"
-#include "app/log.h" // one_line
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

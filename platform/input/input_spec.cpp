@@ -94,6 +94,10 @@ bool parse_backend(const BackendTable& table, const InputSpec& spec, InputChoice
             *error = label + "'" + spec.arg + "' is not key=value";
             return false;
         }
+        if (spec.find(table.bare_key)) {
+            *error = label + "key '" + table.bare_key + "' given twice ('" + spec.arg + "' is one)";
+            return false;
+        }
         if (!apply(*find_backend_key(table, table.bare_key), spec.arg)) return false;
     }
     for (const auto& [name, text] : spec.params) {

@@ -103,6 +103,11 @@ TEST(BackendKeys, TheCanonicalSpecReadsBack) {
     EXPECT_EQ(input_spec_string(c), "hid:vid=0x0b33,pid=0x0020");
     ASSERT_TRUE(parse_input_choice("mock:/tmp/a,b=c.txt", &c, &e));
     EXPECT_EQ(c.mock_file, "/tmp/a,b=c.txt");
+    // The bare item is the table's bare key: naming it again is giving it twice.
+    EXPECT_FALSE(parse_input_choice("evdev:/dev/input/event3,device=/dev/input/event4", &c, &e));
+    EXPECT_EQ(e, "evdev spec: key 'device' given twice ('/dev/input/event3' is one)");
+    ASSERT_TRUE(parse_input_choice("evdev:device=/dev/input/event4", &c, &e)) << e;
+    EXPECT_EQ(input_spec_string(c), "evdev:/dev/input/event4");
 }
 
 TEST(BackendKeys, DocsInputMdHoldsTheTables) {
