@@ -3,6 +3,7 @@
 // Used by CI, `panolight render` and the benchmarks; present() finishes the frame and stamps it.
 #include <GLES2/gl2.h>
 #include <time.h>
+#include <cstdlib>
 #include <vector>
 #include "app/log.h"
 #include "display/display.h"
@@ -91,13 +92,22 @@ public:
             display_ = device_display(error);
             if (display_ == EGL_NO_DISPLAY) return false;
         }
-        const bool surfaceless = has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
+        // PANOLIGHT_HEADLESS_PBUFFER=1: the frame goes into a pbuffer of the frame's size (the
+        // default framebuffer) instead of an FBO. Mesa rasterizes a pbuffer, like a window or a
+        // scanout buffer, y-inverted against an FBO, and interpolated values round differently
+        // there (up to 2/255 on a pixel); the screen checks' reference (tests/hwsim/kms_host.sh,
+        // tests/display/x11_screenshot.sh) renders this way to compare like with like.
+        const char* pbuffer_env = std::getenv("PANOLIGHT_HEADLESS_PBUFFER");
+        const bool window_like = pbuffer_env && std::string(pbuffer_env) == "1";
+        const bool surfaceless =
+            !window_like && has_extension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
         EGLConfig config = nullptr;
         if (!egl_choose_config(display_, surfaceless ? 0 : EGL_PBUFFER_BIT, -1, &config, error)) return false;
         context_ = egl_create_gles_context(display_, config, error);
         if (context_ == EGL_NO_CONTEXT) return false;
         if (!surfaceless) {
-            const EGLint pbuffer_attribs[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
+            const EGLint pbuffer_attribs[] = {EGL_WIDTH, window_like ? width_ : 1, EGL_HEIGHT,
+                                              window_like ? height_ : 1, EGL_NONE};
             surface_ = eglCreatePbufferSurface(display_, config, pbuffer_attribs);
             if (surface_ == EGL_NO_SURFACE) {
                 *error = egl_failure("headless: eglCreatePbufferSurface");
@@ -107,6 +117,13 @@ public:
         if (!eglMakeCurrent(display_, surface_, surface_, context_)) {
             *error = egl_failure("headless: eglMakeCurrent");
             return false;
+        }
+        if (window_like) {
+            glViewport(0, 0, width_, height_);
+            PL_INFO("headless: EGL %s platform, %dx%d pbuffer (PANOLIGHT_HEADLESS_PBUFFER=1)", platform, width_,
+                    height_);
+            log_gl_context("headless");
+            return true;
         }
         // The frame goes into a texture-backed FBO: RGBA/UNSIGNED_BYTE textures are colour-
         // renderable on every GLES 2 implementation, an RGBA8 renderbuffer is not (OES_rgb8_rgba8).

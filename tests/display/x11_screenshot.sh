@@ -1,6 +1,6 @@
 #!/bin/bash
 # x11_screenshot.sh PANOLIGHT COMPARE WORKDIR: renders the bundled room in an X11 window (read back
-# from the window's framebuffer) and headless, and requires the two to match (max diff 2/255).
+# from the window's framebuffer) and headless, and requires the two to match (max diff 1/255).
 # Starts its own Xvfb when DISPLAY is unset, on the first free display number from :90.
 set -u
 panolight=$1
@@ -26,8 +26,10 @@ fi
 scene=$(dirname "$0")/../../content/brick_room/scene.toml
 args=(render --scene "$scene" --view 20,-10,70 --size 200x150 --method exact)
 "$panolight" "${args[@]}" --display x11 --out "$dir/x11.png" || exit 1
-"$panolight" "${args[@]}" --display headless --out "$dir/headless.png" || exit 1
-# 2/255, not 1: the mesh view pass interpolates its texture coordinates, and Mesa rasterizes a
-# window (or a KMS scanout buffer) y-inverted against an FBO, so a few pixels round one step
-# further (3 of 30000 here). The product bound is 2/255 against the CPU reference (docs/rendering.md).
-"$compare" "$dir/x11.png" "$dir/headless.png" 2
+PANOLIGHT_HEADLESS_PBUFFER=1 "$panolight" "${args[@]}" --display headless --out "$dir/headless.png" || exit 1
+# The headless frame goes into a pbuffer (PANOLIGHT_HEADLESS_PBUFFER=1), not the FBO: Mesa
+# rasterizes a window (or a KMS scanout buffer or a pbuffer) y-inverted against an FBO, and the
+# mesh view pass's interpolated texture coordinates round differently there (against the FBO 3 of
+# 30000 pixels were 2/255 off; against the pbuffer none differ). The product bound is 2/255
+# against the CPU reference (docs/rendering.md).
+"$compare" "$dir/x11.png" "$dir/headless.png" 1

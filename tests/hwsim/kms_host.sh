@@ -30,13 +30,14 @@ case "$scenario" in screen|fail) ;; *) exit 0 ;; esac
 
 # The reference: the same player, scene, config, view and size, headless on the host. The guest's
 # CPU has no AVX/FMA (run-guest.sh), so llvmpipe here takes the same SSE4.1 code paths: with AVX2
-# and FMA 1.6% of the pixels differed by 1/255 (rounding), with this 0.016%.
-GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 "${PANOLIGHT_BIN:?}" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size "$size" \
+# and FMA 1.6% of the pixels differed by 1/255 (rounding), with this 0.016%. It draws into a
+# pbuffer (PANOLIGHT_HEADLESS_PBUFFER=1), which Mesa rasterizes in the scanout buffer's
+# orientation (y-inverted against an FBO): against the FBO the mesh view pass's interpolated
+# coordinates rounded 19 of 76800 pixels differently (one by 2/255); against the pbuffer none.
+PANOLIGHT_HEADLESS_PBUFFER=1 GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 "${PANOLIGHT_BIN:?}" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size "$size" \
   --input none --clock real --yaw 30 --pitch -10 --frames 3 --screenshot "2:$work/reference.png" \
   > "$work/reference.log" 2>&1 || { cat "$work/reference.log" >&2; echo "FAIL: the headless reference" >&2; exit 1; }
-# At most 0.1% of the pixels differ, by at most 2/255: since the mesh view pass (interpolated
-# texture coordinates) one pixel of 76800 rounds to 2/255 on a scanout buffer, which Mesa
-# rasterizes y-inverted against the headless FBO (docs/hwsim.md; issue 14 asks for 1/255).
-"${HWSIM_COMPARE_SCREEN:?}" "$work/screen.png" "$work/reference.png" 2 0.001 ||
+# At most 0.1% of the pixels differ, by at most 1/255 (issue 14's bound).
+"${HWSIM_COMPARE_SCREEN:?}" "$work/screen.png" "$work/reference.png" 1 0.001 ||
   { echo "FAIL: what the screen showed differs from the headless frame" >&2; exit 1; }
 echo "kms_host: $scenario on $driver: PASS"
