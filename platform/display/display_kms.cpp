@@ -210,6 +210,7 @@ bool KmsDisplay::present(std::string* error) {
     }
     int err = kms_output_queue_flip(&out_, fb, this);
     FlipOutcome outcome = flip_queued(flip_, token(bo), err, now);
+    if (err == ENOMEM) outcome.error = out_.connector_name + ": " + flip_out_of_memory_error(gbm_.width, gbm_.height, flip_.flips);
     release(outcome);
     if (!outcome.error.empty()) {
         if (lost_) {

@@ -2,6 +2,7 @@
 #include "display/kms_flip.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 namespace pl {
@@ -81,6 +82,17 @@ FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_n
     ++m.timeouts;
     ++m.consecutive_timeouts;
     return complete(m, now_ns);
+}
+
+std::string flip_out_of_memory_error(int width, int height, uint64_t flips) {
+    const double buffer_mb = double(width) * double(height) * 4.0 / (1024.0 * 1024.0);
+    const std::string which = flips == 0 ? "the first page flip" : "a page flip after " + std::to_string(flips) + " flips";
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "%s failed: out of video memory (ENOMEM) at %dx%d: two buffers of it take 2 x %.1f MiB = %.1f MiB "
+                  "besides the console's; set [display] drm_mode to a smaller mode or give the device more video memory",
+                  which.c_str(), width, height, buffer_mb, 2.0 * buffer_mb);
+    return text;
 }
 
 std::string flip_health(const FlipMachine& m) {

@@ -48,6 +48,11 @@ FlipOutcome flip_completed(FlipMachine& m, int64_t timestamp_ns);
 FlipOutcome flip_modeset_done(FlipMachine& m, FlipBuffer buffer, int64_t now_ns);
 // Periodic check: a flip pending longer than timeout_ns is treated as completed at now_ns.
 FlipOutcome flip_check_timeout(FlipMachine& m, int64_t now_ns, int64_t timeout_ns);
+// The error for a flip the kernel refused with ENOMEM at a width x height mode (32 bits a pixel),
+// after `flips` completed ones: one line naming the mode, the memory two buffers of it take, and
+// the way out. Seen on bochs at 1920x1080: its default 16 MB of video memory holds the console's
+// buffer and the modeset's, not the second one the first flip needs (docs/hwsim.md).
+std::string flip_out_of_memory_error(int width, int height, uint64_t flips);
 // Empty, or why presenting must stop: the last kFlipMaxConsecutiveTimeouts flips all timed out.
 std::string flip_health(const FlipMachine& m);
 

@@ -147,3 +147,23 @@ TEST(KmsFlip, RepeatedTimeoutsAreUnhealthyOneIsNot) {
     EXPECT_EQ(ok.consecutive_timeouts, 0);
     EXPECT_TRUE(pl::flip_health(ok).empty());
 }
+
+TEST(KmsFlip, OutOfMemoryNamesTheModeAndTheMemory) {
+    FlipMachine m;
+    pl::flip_modeset_done(m, A, 0);
+    auto out = pl::flip_queued(m, B, ENOMEM, 1);
+    EXPECT_EQ(out.release, B); // the frame is given back, nothing is left pending
+    EXPECT_FALSE(out.error.empty());
+    EXPECT_TRUE(pl::flip_ready(m));
+    // What the display reports instead of "Cannot allocate memory" (bochs' 16 MB at 1080p).
+    const std::string first = pl::flip_out_of_memory_error(1920, 1080, m.flips);
+    EXPECT_NE(first.find("the first page flip failed"), std::string::npos) << first;
+    EXPECT_NE(first.find("ENOMEM"), std::string::npos) << first;
+    EXPECT_NE(first.find("1920x1080"), std::string::npos) << first;
+    EXPECT_NE(first.find("2 x 7.9 MiB = 15.8 MiB"), std::string::npos) << first;
+    EXPECT_NE(first.find("drm_mode"), std::string::npos) << first;
+    EXPECT_EQ(first.find('\n'), std::string::npos);
+    const std::string later = pl::flip_out_of_memory_error(640, 480, 7);
+    EXPECT_NE(later.find("after 7 flips"), std::string::npos) << later;
+    EXPECT_NE(later.find("2 x 1.2 MiB = 2.3 MiB"), std::string::npos) << later;
+}
