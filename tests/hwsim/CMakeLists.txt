@@ -155,24 +155,43 @@ endif()
 
 # The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
 # (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
-# Not RUN_SERIAL: no edge timing here, two of them may share the two cores.
+# One boot runs several scenarios (a player start under TCG costs 10-20 s, a boot with the DRM
+# modules ~7 s more): the boot is a CTest fixture (hwsim.kms_<boot>.run, kms_host.sh --record) and
+# each scenario is its own test reading its verdict (kms_result.sh). Not RUN_SERIAL: no edge
+# timing here, two boots may share the two cores.
 if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen AND PANOLIGHT_HAVE_KMS)
-  function(hwsim_add_kms_test name driver size scenario)
-    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
-    add_test(NAME hwsim.${name}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh ${work} ${driver} ${size} ${scenario})
-    set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 300
+  # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
+  function(hwsim_add_kms_boot boot driver size tests)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/kms_${boot})
+    set(scenarios "")
+    foreach(pair IN LISTS tests)
+      string(REPLACE "=" ";" pair "${pair}")
+      list(GET pair 1 scenario)
+      list(APPEND scenarios ${scenario})
+    endforeach()
+    string(REPLACE ";" "," scenarios "${scenarios}")
+    add_test(NAME hwsim.kms_${boot}.run
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh --record ${work} ${driver} ${size} ${scenarios})
+    set_tests_properties(hwsim.kms_${boot}.run PROPERTIES LABELS hwsim TIMEOUT 450 FIXTURES_SETUP hwsim_kms_${boot}
                          ENVIRONMENT "${hwsim_env};HWSIM_RUN_GUEST_ARGS=--share ${CMAKE_BINARY_DIR};${ARGN}")
+    foreach(pair IN LISTS tests)
+      string(REPLACE "=" ";" pair "${pair}")
+      list(GET pair 0 name)
+      list(GET pair 1 scenario)
+      add_test(NAME hwsim.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_result.sh ${work} ${scenario})
+      set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 30 FIXTURES_REQUIRED hwsim_kms_${boot})
+    endforeach()
   endfunction()
-  hwsim_add_kms_test(kms_bochs_atomic bochs 320x240 screen)
-  hwsim_add_kms_test(kms_bochs_legacy bochs 320x240 screen PANOLIGHT_KMS_LEGACY=1)
-  hwsim_add_kms_test(kms_virtio_atomic virtio-gpu 320x240 fail)
+  # bochs: xmax/ymax bound the EDID's modes (up to 1920x1080 for the hd scenario); vgamem=32M:
+  # the default 16 MB cannot hold the two 1920x1080 buffers a page flip needs (docs/hwsim.md).
+  hwsim_add_kms_boot(bochs bochs 320x240,xmax=1920,ymax=1080,vgamem=32M
+    "kms_bochs_atomic=screen;kms_bochs_legacy=screen-legacy;kms_badmode=badmode;kms_master=master;kms_bochs_1080p=hd")
+  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail")
   # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.25-2.5 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
   # refresh only this way.
-  hwsim_add_kms_test(kms_pacing bochs 320x240,refresh_rate=500 pacing HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
-  hwsim_add_kms_test(kms_badmode bochs 320x240 badmode)
-  hwsim_add_kms_test(kms_master bochs 320x240 master)
+  hwsim_add_kms_boot(pacing bochs 320x240,xmax=640,ymax=480,refresh_rate=500 "kms_pacing=pacing"
+                     HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
 endif()
 
 # An out-of-source build folder under /tmp (issue: it used to fail every test with exit 127).

@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# kms.sh SCENARIO DRIVER (hwsim guest, booted by kms_host.sh with a display device): `panolight run
-# --display kms` against the kernel's own DRM driver (bochs or virtio-gpu), Mesa's kms_swrast
-# drawing through GBM. What each scenario asserts (docs/hwsim.md):
+# kms.sh SCENARIO[,SCENARIO...] DRIVER (hwsim guest, booted by kms_host.sh with a display device):
+# `panolight run --display kms` against the kernel's own DRM driver (bochs or virtio-gpu), Mesa's
+# kms_swrast drawing through GBM. Several scenarios share one boot (and one module load): each runs
+# in its own folder $HWSIM_WORK/SCENARIO and writes its verdict to SCENARIO/guest-status (0 = pass)
+# and its log to SCENARIO/guest.log; a failed scenario does not stop the next. The trace checks
+# (check_trace.py) run on the host afterwards (kms_host.sh; Python under TCG costs seconds): each
+# scenario leaves their arguments in SCENARIO/check-args. kms.sh exits 1 when any scenario failed.
+# A scenario name ending in "-legacy" runs with PANOLIGHT_KMS_LEGACY=1 (drmModeSetCrtc,
+# drmModePageFlip). What each scenario asserts (docs/hwsim.md):
 #   screen   the frame on screen: the player is stopped (SIGSTOP) once the trace shows frame 4,
 #            the host takes a QMP screendump (kms_host.sh compares it with the headless frame),
 #            then it resumes; SIGTERM; exit 0 and the console's CRTC state as before
@@ -13,20 +19,22 @@
 #            exit 1, the console untouched
 #   master   a second player on the same device: "DRM master is held", the first keeps
 #            presenting; then the first is killed (SIGKILL): the kernel restores the console
+#   hd       drm_mode 1920x1080 (the device needs vgamem for two such buffers, kms_host.sh): it
+#            modesets, flips and exits 0, the console restored
 # For every player that ran: the log says which modesetting ran and that there is no udev
 # monitor (the guest has no udevd), and the flips' exit figures show no EBUSY.
 # Needs PANOLIGHT_BIN, HWSIM_KMS_PROBE, HWSIM_CHECK_TRACE; PANOLIGHT_KMS_LEGACY passes through.
 set -euo pipefail
 . "${HWSIM_LIB:?}"
-scenario=${1:?scenario}
+scenarios=${1:?scenario}
 driver=${2:?driver}
 app=${PANOLIGHT_BIN:?}
 probe=${HWSIM_KMS_PROBE:?}
-check=${HWSIM_CHECK_TRACE:?}
-work=${HWSIM_WORK:-/tmp}
+top=${HWSIM_WORK:-/tmp}
+work=$top
 [ -x "$app" ] || hwsim_fail "no panolight binary at $app"
-method=atomic
-[ "${PANOLIGHT_KMS_LEGACY:-}" = 1 ] && method=legacy
+uptime_s() { cut -d' ' -f1 /proc/uptime; }
+hwsim_note "job started at guest uptime $(uptime_s) s"
 
 t0=$(date +%s.%N)
 hwsim_drm_load "$driver"
@@ -39,15 +47,9 @@ console=$(crtc_state)
 hwsim_note "console: $console; $(grep '^connector' "$work/state-console.txt" | cut -c1-160)"
 case "$console" in *"fb=0 "*|*mode=none*) hwsim_fail "no console on the CRTC before the player ran: $console" ;; esac
 
-hwsim_write_config "$work/hwsim.toml"
-hwsim_write_scene "$work/scene.toml"
-if [ -n "${HWSIM_KMS_MODE:-}" ]; then
-  printf '[display]\ndrm_connector = "%s"\ndrm_mode = "%s"\n' "${HWSIM_KMS_CONNECTOR:-Virtual-1}" \
-    "$HWSIM_KMS_MODE" >> "$work/hwsim.toml"
-fi
+hwsim_write_scene "$top/scene.toml"
 # The view and light the host's reference frame uses too (kms_host.sh): a static picture.
-player_args=(run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display kms --input none
-             --clock real --yaw 30 --pitch -10)
+player_args=() # set per scenario (its own config file)
 
 start_player() { # NAME EXTRA...: in the background; sets pid, trace, log
   local name=$1; shift
@@ -87,6 +89,22 @@ expect_console() { # WHEN
   hwsim_note "ok: console restored $1 ($now)"
 }
 
+host_check() { # ARGS...: check_trace.py's arguments, run on the host by kms_host.sh
+  printf '%s\n' "$@" > "$work/check-args"
+}
+
+run_scenario() { # SCENARIO (in a subshell: hwsim_fail exits it)
+scenario=${1%-legacy}
+method=atomic
+if [ "$scenario" != "$1" ]; then export PANOLIGHT_KMS_LEGACY=1; fi
+[ "${PANOLIGHT_KMS_LEGACY:-}" = 1 ] && method=legacy
+hwsim_write_config "$work/hwsim.toml"
+if [ -n "${HWSIM_KMS_MODE:-}" ]; then
+  printf '[display]\ndrm_connector = "%s"\ndrm_mode = "%s"\n' "${HWSIM_KMS_CONNECTOR:-Virtual-1}" \
+    "$HWSIM_KMS_MODE" >> "$work/hwsim.toml"
+fi
+player_args=(run --config "$work/hwsim.toml" --scene "$top/scene.toml" --display kms --input none
+             --clock real --yaw 30 --pitch -10)
 trap 'touch "$work/release"; [ -n "${pid:-}" ] && kill -KILL "$pid" 2>/dev/null; true' EXIT
 
 case "$scenario" in
@@ -124,7 +142,7 @@ screen|fail)
   check_player_log "$log"
   expect_console "$when"
   holder_stop
-  hwsim_python "$check" "$trace" --present --min-frames 8
+  host_check "$trace" --present --min-frames 8
   ;;
 pacing)
   holder_start
@@ -139,7 +157,22 @@ pacing)
   expect_console "after a normal exit"
   holder_stop
   refresh=$(grep -Eo "kms: Virtual-1, [0-9]+x[0-9]+@[0-9.]+" "$log" | sed 's/.*@//')
-  hwsim_python "$check" "$trace" --present --refresh-hz "$refresh" --min-frames "${HWSIM_KMS_FRAMES:-60}"
+  host_check "$trace" --present --refresh-hz "$refresh" --min-frames "${HWSIM_KMS_FRAMES:-60}"
+  ;;
+hd)
+  printf '[display]\ndrm_connector = "Virtual-1"\ndrm_mode = "1920x1080"\n' >> "$work/hwsim.toml"
+  holder_start
+  start_player player --frames 3
+  HWSIM_APP_PID=
+  status=0
+  wait "$pid" || status=$?
+  pid=
+  [ "$status" = 0 ] || { tail -n 20 "$log" >&2; hwsim_fail "panolight run at 1920x1080 exited $status"; }
+  expect_log "$log" "kms: Virtual-1, 1920x1080@" "the 1920x1080 mode"
+  check_player_log "$log"
+  expect_console "after a normal exit at 1920x1080"
+  holder_stop
+  host_check "$trace" --present --min-frames 3
   ;;
 badmode)
   printf '[display]\ndrm_connector = "Virtual-1"\ndrm_mode = "1234x567"\n' >> "$work/hwsim.toml"
@@ -177,9 +210,26 @@ master)
   pid=
   sleep 0.5
   expect_console "by the kernel after the player was killed (SIGKILL)"
-  hwsim_python "$check" "$first_trace" --present --min-frames 8
+  host_check "$first_trace" --present --min-frames 8
   ;;
 *) hwsim_fail "kms.sh: unknown scenario '$scenario'" ;;
 esac
 trap - EXIT
-echo "kms $scenario ($driver, $method): PASS"
+echo "kms $1 ($driver, $method): PASS (guest part)"
+}
+
+failed=
+for one in ${scenarios//,/ }; do
+  work="$top/$one"
+  rm -rf "$work"
+  mkdir -p "$work"
+  t1=$(uptime_s)
+  status=0
+  ( run_scenario "$one" ) > "$work/guest.log" 2>&1 || status=$?
+  echo "$status" > "$work/guest-status"
+  sed "s/^/[$one] /" "$work/guest.log" >&2
+  hwsim_note "scenario $one: status $status in $(awk -v a="$t1" -v b="$(uptime_s)" 'BEGIN { printf "%.1f", b - a }') s (guest uptime $(uptime_s) s)"
+  [ "$status" = 0 ] || failed="$failed $one"
+done
+[ -z "$failed" ] || hwsim_fail "kms scenarios failed:$failed"
+echo "kms $scenarios ($driver): PASS (guest part)"
