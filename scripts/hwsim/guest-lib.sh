@@ -6,7 +6,7 @@
 #   hwsim_fail MESSAGE                    print "FAIL: MESSAGE" and exit 1
 
 hwsim_fail() { echo "FAIL: $*" >&2; exit 1; }
-hwsim_note() { echo "hwsim: $*" >&2; }
+hwsim_note() { echo "hwsim: [$(cut -d" " -f1 /proc/uptime 2>/dev/null)] $*" >&2; }
 
 hwsim_configfs=/sys/kernel/config/gpio-sim
 
