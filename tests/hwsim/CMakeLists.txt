@@ -186,7 +186,10 @@ if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen A
   # the default 16 MB cannot hold the two 1920x1080 buffers a page flip needs (docs/hwsim.md).
   hwsim_add_kms_boot(bochs bochs 320x240,xmax=1920,ymax=1080,vgamem=32M
     "kms_bochs_atomic=screen;kms_bochs_legacy=screen-legacy;kms_badmode=badmode;kms_master=master;kms_bochs_1080p=hd")
-  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail")
+  # With a second device, bochs with its default 16 MB of vgamem (loaded only by the enomem
+  # scenario, after fail, as card1): 1920x1080's first page flip gets ENOMEM.
+  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail;kms_bochs_enomem=enomem"
+                     HWSIM_KMS_EXTRA_DEVICE=bochs-display,xres=320,yres=240,xmax=1920,ymax=1080)
   # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.25-2.5 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
   # refresh only this way.

@@ -21,6 +21,9 @@
 #            presenting; then the first is killed (SIGKILL): the kernel restores the console
 #   hd       drm_mode 1920x1080 (the device needs vgamem for two such buffers, kms_host.sh): it
 #            modesets, flips and exits 0, the console restored
+#   enomem   a second device, bochs with its default 16 MB of vgamem (HWSIM_KMS_EXTRA_DEVICE),
+#            loaded now as /dev/dri/card1; drm_mode 1920x1080 on it: the modeset works, the
+#            first flip gets ENOMEM: exit 1, one line naming the mode and the memory
 # For every player that ran: the log says which modesetting ran and that there is no udev
 # monitor (the guest has no udevd), and the flips' exit figures show no EBUSY.
 # Needs PANOLIGHT_BIN, HWSIM_KMS_PROBE, HWSIM_CHECK_TRACE; PANOLIGHT_KMS_LEGACY passes through.
@@ -211,6 +214,30 @@ master)
   sleep 0.5
   expect_console "by the kernel after the player was killed (SIGKILL)"
   host_check "$first_trace" --present --min-frames 8
+  ;;
+enomem)
+  hwsim_modprobe drm_ttm_helper ttm drm_vram_helper bochs
+  for i in $(seq 1 100); do [ -e /dev/dri/card1 ] && break; sleep 0.05; done
+  [ -e /dev/dri/card1 ] || hwsim_fail "bochs loaded but no /dev/dri/card1 (run with HWSIM_KMS_EXTRA_DEVICE)"
+  card1() { "$probe" --device /dev/dri/card1 state | grep '^crtc' | tr '\n' ' '; }
+  console1=$(card1)
+  hwsim_note "card1 (bochs, default vgamem) before the player: $console1"
+  # No drm_connector: the kernel numbers connector names across devices (card1's is Virtual-2).
+  printf '[display]\ndrm_device = "/dev/dri/card1"\ndrm_mode = "1920x1080"\n' >> "$work/hwsim.toml"
+  start_player player --frames 3
+  HWSIM_APP_PID=
+  status=0
+  wait "$pid" || status=$?
+  pid=
+  [ "$status" = 1 ] || { tail -n 20 "$log" >&2; hwsim_fail "1920x1080 on 16 MB of vgamem: exit $status, expected 1"; }
+  expect_log "$log" "kms: Virtual-[0-9]+, 1920x1080@[0-9.]+, CRTC [0-9]+, atomic" "the modeset at 1920x1080"
+  expect_log "$log" "Virtual-[0-9]+: the first page flip failed: out of video memory \(ENOMEM\) at 1920x1080: two buffers of it take 2 x 7.9 MiB = 15.8 MiB .*drm_mode" \
+    "one line naming the mode and the memory"
+  [ "$(grep -c . "$log")" -lt 30 ] || hwsim_fail "enomem: a long log for one error"
+  hwsim_note "ok: exit 1: $(grep -o 'the first page flip failed.*' "$log" | head -n 1)"
+  # card1's CRTC is not compared: fbcon is on card0, card1's CRTC was off before, and on the last
+  # close the kernel's fbdev emulation sets its own mode there (seen: fb=37 320x240@75).
+  hwsim_note "card1 after the player: $(card1)"
   ;;
 *) hwsim_fail "kms.sh: unknown scenario '$scenario'" ;;
 esac

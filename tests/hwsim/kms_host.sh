@@ -32,6 +32,8 @@ esac
 mkdir -p "$work"
 for one in ${scenarios//,/ }; do rm -rf "${work:?}/$one"; done
 read -r -a extra <<< "${HWSIM_RUN_GUEST_ARGS:-}"
+# HWSIM_KMS_EXTRA_DEVICE: one more display device (kms.sh's enomem scenario: a second bochs)
+if [ -n "${HWSIM_KMS_EXTRA_DEVICE:-}" ]; then extra+=(--qemu-arg -device --qemu-arg "$HWSIM_KMS_EXTRA_DEVICE"); fi
 t0=$(date +%s.%N)
 guest=0
 "$root/scripts/hwsim/run-guest.sh" --timeout 400 --work "$work" --qmp --qemu-arg -device --qemu-arg "$device" \
