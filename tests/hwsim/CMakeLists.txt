@@ -1,7 +1,11 @@
 # tests/hwsim: the hardware-simulation lane (docs/hwsim.md). The driver programs run inside a
 # QEMU guest booted by scripts/hwsim/run-guest.sh (image from scripts/hwsim/setup.sh) and turn a
 # gpio-sim encoder or a uhid knob while the app (or a stand-in reader) watches; each test is one
-# guest boot. Label `hwsim`; RUN_SERIAL because edge timing suffers when the 2 cores are shared.
+# guest boot. Label `hwsim`. The tests with edge or reconnect timing hold RESOURCE_LOCK hwsim_timing
+# (one of them at a time; it was RUN_SERIAL, which kept the second core idle for 419 s of the
+# lane): one of them may now share the two cores with one kms, evdev or layout guest. Measured
+# once at load 5-7 (docs/hwsim.md): all passed, button_bounce needed no retry, the HID reopen
+# 91-92 ms. Should they turn flaky under load, RUN_SERIAL TRUE in hwsim_add_test brings it back.
 add_executable(hwsim_gpio_driver hwsim_gpio_driver.cpp)
 target_compile_features(hwsim_gpio_driver PRIVATE cxx_std_20)
 target_link_libraries(hwsim_gpio_driver PRIVATE pl_warnings)
@@ -84,7 +88,7 @@ function(hwsim_add_test name script)
   add_test(NAME hwsim.${name}
            COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
+  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
 endfunction()
 
