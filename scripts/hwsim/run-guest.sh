@@ -14,7 +14,7 @@
 #   own path even under /tmp or /run, which the guest covers with tmpfs. --qemu-arg ARG: one more
 #   QEMU argument (a display device: --qemu-arg -device --qemu-arg bochs-display). --qmp: a QMP
 #   socket ($HWSIM_WORK/qmp.sock) and a host-side helper that takes screendumps the guest asks
-#   for (guest-lib.sh: hwsim_screendump). PANOLIGHT_HWSIM_CPU overrides QEMU's -cpu model.
+#   for (guest-lib.sh: hwsim_screendump). PANOLIGHT_HWSIM_CPU overrides QEMU's -cpu model, PANOLIGHT_HWSIM_SMP its -smp 1.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -117,7 +117,7 @@ tree=$(cd "$(dirname "$0")/../.." && pwd -P)
 # on it; without AVX, llvmpipe and glibc take their SSE paths.
 default_cpu=max,-avx,-avx2,-fma,-f16c,-avx512f
 qemu=(qemu-system-x86_64
-  -machine pc,accel=tcg -cpu "${PANOLIGHT_HWSIM_CPU:-$default_cpu}" -smp 1 -m 1G
+  -machine pc,accel=tcg -cpu "${PANOLIGHT_HWSIM_CPU:-$default_cpu}" -smp "${PANOLIGHT_HWSIM_SMP:-1}" -m 1G
   -nodefaults -no-user-config -display none -serial stdio -no-reboot
   -kernel "$image/vmlinux" -initrd "$image/initramfs.cpio"
   -append "console=ttyS0 quiet loglevel=3 panic=-1 mitigations=off no_timer_check nowatchdog hwsim_work=$work hwsim_persist=$persist hwsim_tree=$tree"
