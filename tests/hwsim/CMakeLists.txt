@@ -1,7 +1,11 @@
 # tests/hwsim: the hardware-simulation lane (docs/hwsim.md). The driver programs run inside a
 # QEMU guest booted by scripts/hwsim/run-guest.sh (image from scripts/hwsim/setup.sh) and turn a
 # gpio-sim encoder or a uhid knob while the app (or a stand-in reader) watches; each test is one
-# guest boot. Label `hwsim`; RUN_SERIAL because edge timing suffers when the 2 cores are shared.
+# guest boot. Label `hwsim`. The tests with edge or reconnect timing hold RESOURCE_LOCK hwsim_timing
+# (one of them at a time; it was RUN_SERIAL, which kept the second core idle for 419 s of the
+# lane): one of them may now share the two cores with one kms, evdev or layout guest. Measured
+# once at load 5-7 (docs/hwsim.md): all passed, button_bounce needed no retry, the HID reopen
+# 91-92 ms. Should they turn flaky under load, RUN_SERIAL TRUE in hwsim_add_test brings it back.
 add_executable(hwsim_gpio_driver hwsim_gpio_driver.cpp)
 target_compile_features(hwsim_gpio_driver PRIVATE cxx_std_20)
 target_link_libraries(hwsim_gpio_driver PRIVATE pl_warnings)
@@ -84,7 +88,7 @@ function(hwsim_add_test name script)
   add_test(NAME hwsim.${name}
            COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
+  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
 endfunction()
 
@@ -155,24 +159,46 @@ endif()
 
 # The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
 # (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
-# Not RUN_SERIAL: no edge timing here, two of them may share the two cores.
+# One boot runs several scenarios (a player start under TCG costs 10-20 s, a boot with the DRM
+# modules ~7 s more): the boot is a CTest fixture (hwsim.kms_<boot>.run, kms_host.sh --record) and
+# each scenario is its own test reading its verdict (kms_result.sh). Not RUN_SERIAL: no edge
+# timing here, two boots may share the two cores.
 if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen AND PANOLIGHT_HAVE_KMS)
-  function(hwsim_add_kms_test name driver size scenario)
-    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
-    add_test(NAME hwsim.${name}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh ${work} ${driver} ${size} ${scenario})
-    set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 300
+  # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
+  function(hwsim_add_kms_boot boot driver size tests)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/kms_${boot})
+    set(scenarios "")
+    foreach(pair IN LISTS tests)
+      string(REPLACE "=" ";" pair "${pair}")
+      list(GET pair 1 scenario)
+      list(APPEND scenarios ${scenario})
+    endforeach()
+    string(REPLACE ";" "," scenarios "${scenarios}")
+    add_test(NAME hwsim.kms_${boot}.run
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh --record ${work} ${driver} ${size} ${scenarios})
+    set_tests_properties(hwsim.kms_${boot}.run PROPERTIES LABELS hwsim TIMEOUT 450 FIXTURES_SETUP hwsim_kms_${boot}
                          ENVIRONMENT "${hwsim_env};HWSIM_RUN_GUEST_ARGS=--share ${CMAKE_BINARY_DIR};${ARGN}")
+    foreach(pair IN LISTS tests)
+      string(REPLACE "=" ";" pair "${pair}")
+      list(GET pair 0 name)
+      list(GET pair 1 scenario)
+      add_test(NAME hwsim.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_result.sh ${work} ${scenario})
+      set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 30 FIXTURES_REQUIRED hwsim_kms_${boot})
+    endforeach()
   endfunction()
-  hwsim_add_kms_test(kms_bochs_atomic bochs 320x240 screen)
-  hwsim_add_kms_test(kms_bochs_legacy bochs 320x240 screen PANOLIGHT_KMS_LEGACY=1)
-  hwsim_add_kms_test(kms_virtio_atomic virtio-gpu 320x240 fail)
+  # bochs: xmax/ymax bound the EDID's modes (up to 1920x1080 for the hd scenario); vgamem=32M:
+  # the default 16 MB cannot hold the two 1920x1080 buffers a page flip needs (docs/hwsim.md).
+  hwsim_add_kms_boot(bochs bochs 320x240,xmax=1920,ymax=1080,vgamem=32M
+    "kms_bochs_atomic=screen;kms_bochs_legacy=screen-legacy;kms_badmode=badmode;kms_master=master;kms_bochs_1080p=hd")
+  # With a second device, bochs with its default 16 MB of vgamem (loaded only by the enomem
+  # scenario, after fail, as card1): 1920x1080's first page flip gets ENOMEM.
+  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail;kms_bochs_enomem=enomem"
+                     HWSIM_KMS_EXTRA_DEVICE=bochs-display,xres=320,yres=240,xmax=1920,ymax=1080)
   # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.25-2.5 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
   # refresh only this way.
-  hwsim_add_kms_test(kms_pacing bochs 320x240,refresh_rate=500 pacing HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
-  hwsim_add_kms_test(kms_badmode bochs 320x240 badmode)
-  hwsim_add_kms_test(kms_master bochs 320x240 master)
+  hwsim_add_kms_boot(pacing bochs 320x240,xmax=640,ymax=480,refresh_rate=500 "kms_pacing=pacing"
+                     HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
 endif()
 
 # An out-of-source build folder under /tmp (issue: it used to fail every test with exit 127).
