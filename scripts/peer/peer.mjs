@@ -1,9 +1,13 @@
-// peer.mjs: the side-by-side peer measurement (issue 6). Shows one equirectangular panorama at
-// 1920x1080 in Pannellum inside Debian's Chromium (headless, driven by playwright-core) and in
-// `panolight run --display headless`, and measures on each: launch -> first frame, frames per
-// second while the view turns, PSS summed over the whole process tree, and CPU in cores.
-// Writes OUT/peer.csv (metric,pannellum,panolight,ratio), OUT/peer.json (every run, every
-// detail) and prints a table. Started by run.sh, which installs what it needs; see docs/peer.md.
+// peer.mjs: the side-by-side peer measurement (issues 6 and 12). Shows one equirectangular
+// panorama at 1280x720 and at 1920x1080 in Pannellum and in Marzipano, each inside Debian's
+// headless Chromium (driven by playwright-core) with WebGL on Mesa's llvmpipe through ANGLE's
+// gl-egl backend, and in `panolight run --display headless` (demo and plain), all in one run.
+// Measures on each: launch -> first frame, frames per second while the view turns, memory
+// (PSS summed over the whole process tree; RSS too for panolight), CPU in cores, and the GL
+// renderer string, which must read llvmpipe on every side (else the run fails). Writes
+// OUT/peer.csv (size,metric,one column per side), OUT/targets.csv (issue 12's targets),
+// OUT/peer.json (every run, every detail) and prints the tables. Started by run.sh, which
+// installs what it needs; see docs/peer.md.
 import { chromium } from 'playwright-core';
 import { execFileSync, spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -14,11 +18,19 @@ import { fileURLToPath } from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const CHROMIUM = '/usr/bin/chromium';
-const SIZE = { width: 1920, height: 1080 };
-// The same view on both sides: panolight's camera takes a vertical fov (render/camera.h),
-// Pannellum a horizontal one; at 16:9 a 70 degree vertical fov is 102.4 degrees across.
+const SIZES = [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }];
+const sizeTag = (size) => `${size.width}x${size.height}`;
+// The same view on every side: panolight's camera and Marzipano take a vertical fov
+// (render/camera.h), Pannellum a horizontal one; at 16:9 a 70 degree vertical fov is 102.4 across.
 const VFOV_DEG = 70;
-const HFOV_DEG = 2 * Math.atan(Math.tan(VFOV_DEG * Math.PI / 360) * SIZE.width / SIZE.height) * 180 / Math.PI;
+const hfovDeg = (size) => 2 * Math.atan(Math.tan(VFOV_DEG * Math.PI / 360) * size.width / size.height) * 180 / Math.PI;
+// WebGL on the same GL as panolight's: ANGLE over Mesa's EGL (llvmpipe). Without these Chromium
+// takes SwiftShader; the renderer string is checked after every launch.
+const ANGLE_FLAGS = ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist'];
+const BROWSER_VIEWERS = {
+  pannellum: { page: '/pannellum.html', label: 'Pannellum' },
+  marzipano: { page: '/marzipano.html', label: 'Marzipano' },
+};
 const YAW_DEG_PER_S = 30;     // the view turns this fast on both sides (panolight: [demo] pan_deg_per_s)
 const CLK_TCK = Number(execFileSync('getconf', ['CLK_TCK']).toString().trim()) || 100;
 
@@ -84,26 +96,31 @@ function processTree(root, includeRoot) {
   return out;
 }
 
-function pssKb(pid) {
+// Pss: and Rss: of /proc/PID/smaps_rollup, in kB (0 when the process is gone).
+function memKb(pid) {
   try {
-    const m = /^Pss:\s+(\d+) kB/m.exec(fs.readFileSync(`/proc/${pid}/smaps_rollup`, 'utf8'));
-    return m ? Number(m[1]) : 0;
+    const text = fs.readFileSync(`/proc/${pid}/smaps_rollup`, 'utf8');
+    const field = (name) => Number(new RegExp(`^${name}:\\s+(\\d+) kB`, 'm').exec(text)?.[1] ?? 0);
+    return { pss: field('Pss'), rss: field('Rss') };
   } catch {
-    return 0;
+    return { pss: 0, rss: 0 };
   }
 }
 
-// One look at the tree: PSS total (MB) and the CPU ticks of each process.
+// One look at the tree: PSS and RSS totals (MB) and the CPU ticks of each process. The RSS sum
+// counts shared pages once per process; it is given for panolight (one process), not Chromium.
 function sampleTree(root, includeRoot) {
   const pids = processTree(root, includeRoot);
-  let pss = 0;
+  let pss = 0, rss = 0;
   const ticks = new Map();
   for (const pid of pids) {
-    pss += pssKb(pid);
+    const m = memKb(pid);
+    pss += m.pss;
+    rss += m.rss;
     const st = readStat(pid);
     if (st) ticks.set(pid, st.ticks);
   }
-  return { at: performance.now(), pss_mb: pss / 1024, ticks, count: pids.length };
+  return { at: performance.now(), pss_mb: pss / 1024, rss_mb: rss / 1024, ticks, count: pids.length };
 }
 
 // CPU cores busy between two samples: ticks gained by processes alive at the end (a process
@@ -119,15 +136,34 @@ const ticksOf = (sample) => [...sample.ticks.values()].reduce((a, b) => a + b, 0
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const epochMs = () => performance.timeOrigin + performance.now();
 
-// ---- the static server for Pannellum (127.0.0.1 only) ----
+// The pixel size of a JPEG (its SOFn marker) or PNG (IHDR): Marzipano's geometry needs the width.
+function imageSize(file) {
+  const b = fs.readFileSync(file);
+  if (b.length > 24 && b.readUInt32BE(0) === 0x89504e47) return { width: b.readUInt32BE(16), height: b.readUInt32BE(20) };
+  if (b[0] === 0xff && b[1] === 0xd8) {
+    for (let i = 2; i + 9 < b.length;) {
+      if (b[i] !== 0xff) { i++; continue; }
+      const marker = b[i + 1];
+      if (marker >= 0xc0 && marker <= 0xcf && ![0xc4, 0xc8, 0xcc].includes(marker))
+        return { width: b.readUInt16BE(i + 7), height: b.readUInt16BE(i + 5) };
+      if (marker === 0xd8 || marker === 0x01 || (marker >= 0xd0 && marker <= 0xd7)) { i += 2; continue; }
+      i += 2 + b.readUInt16BE(i + 2);
+    }
+  }
+  die(`${file}: neither a JPEG with a frame header nor a PNG (the browser viewers need its size)`);
+}
+
+// ---- the static server for the browser viewers (127.0.0.1 only) ----
 function startServer(imagePath) {
-  const pannellumDir = path.join(here, 'node_modules', 'pannellum', 'build');
+  const modules = path.join(here, 'node_modules');
   const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css',
     '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.png': 'image/png' };
   const routes = {
-    '/': path.join(here, 'page.html'),
-    '/pannellum/pannellum.js': path.join(pannellumDir, 'pannellum.js'),
-    '/pannellum/pannellum.css': path.join(pannellumDir, 'pannellum.css'),
+    '/pannellum.html': path.join(here, 'page.html'),
+    '/marzipano.html': path.join(here, 'marzipano.html'),
+    '/pannellum/pannellum.js': path.join(modules, 'pannellum', 'build', 'pannellum.js'),
+    '/pannellum/pannellum.css': path.join(modules, 'pannellum', 'build', 'pannellum.css'),
+    '/marzipano/marzipano.js': path.join(modules, 'marzipano', 'dist', 'marzipano.js'),
     '/pano': imagePath,
   };
   const server = http.createServer((req, res) => {
@@ -164,35 +200,45 @@ async function sampleUntil(done, root, includeRoot, periodMs) {
   return samples;
 }
 
-// ---- Pannellum in Chromium ----
-async function measurePannellum(args, port, runIndex) {
+// ---- a browser viewer (Pannellum or Marzipano) in Chromium ----
+// The renderer string must name llvmpipe: anything else (SwiftShader, no WebGL) is not the
+// same GL as panolight's and the figures would not compare.
+function checkLlvmpipe(who, renderer) {
+  if (!/llvmpipe/i.test(String(renderer)))
+    throw new Error(`${who}: WebGL renderer is '${renderer}', not llvmpipe: ANGLE gl-egl did not take (flags ${ANGLE_FLAGS.join(' ')})`);
+}
+
+async function measureBrowser(args, port, runIndex, viewerName, size) {
+  const viewer = BROWSER_VIEWERS[viewerName];
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'peer-chromium-'));
   const flags = ['--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run', '--disable-quic', `--window-size=${SIZE.width},${SIZE.height}`];
+    '--disable-sync', '--no-first-run', '--disable-quic', `--window-size=${size.width},${size.height}`, ...ANGLE_FLAGS];
   const before = processTree(process.pid, false);
   if (before.length) die(`child processes already running before Chromium starts: ${before.join(' ')}`);
 
+  const result = { side: viewerName, size: sizeTag(size), run: runIndex, loadavg_1min: os.loadavg()[0] };
   const launchAt = epochMs();
   const context = await chromium.launchPersistentContext(userDataDir, {
-    executablePath: CHROMIUM, headless: true, args: flags, viewport: SIZE, timeout: 60000,
+    executablePath: CHROMIUM, headless: true, args: flags, viewport: size, timeout: 60000,
   });
-  const result = { side: 'pannellum', run: runIndex, loadavg_1min: os.loadavg()[0] };
   try {
     result.browser_ready_s = (epochMs() - launchAt) / 1000;
     const page = context.pages()[0] || await context.newPage();
     const consoleErrors = [];
     page.on('pageerror', (e) => consoleErrors.push(String(e)));
-    await page.goto(`http://127.0.0.1:${port}/?hfov=${HFOV_DEG.toFixed(3)}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
+    const query = `hfov=${hfovDeg(size).toFixed(3)}&vfov=${VFOV_DEG}&width=${args.imageSize.width}`;
+    await page.goto(`http://127.0.0.1:${port}${viewer.page}?${query}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
     await page.waitForFunction(() => window.peer && (window.peer.first_frame_at || window.peer.error),
-      null, { timeout: 60000, polling: 10 });
+      null, { timeout: 90000, polling: 10 });
     const atFirst = sampleTree(process.pid, false);
     const peer = await page.evaluate(() => window.peer);
-    if (peer.error) throw new Error(`Pannellum: ${peer.error}`);
-    if (consoleErrors.length) throw new Error(`page error: ${consoleErrors[0]}`);
-    result.first_frame_s = (peer.load_at - launchAt) / 1000;        // the load event
+    if (peer.error) throw new Error(`${viewer.label}: ${peer.error}`);
+    if (consoleErrors.length) throw new Error(`${viewer.label}: page error: ${consoleErrors[0]}`);
+    result.first_frame_s = (peer.load_at - launchAt) / 1000;        // the viewer's "drawn" event
     result.first_present_s = (peer.first_frame_at - launchAt) / 1000; // two frames later
     result.first_frame_cpu_s = ticksOf(atFirst) / CLK_TCK; // everything the tree did to get there
     result.gl = await page.evaluate(() => window.peerGlInfo());
+    checkLlvmpipe(`${viewer.label} ${sizeTag(size)}`, result.gl.renderer);
 
     // The rotation window: the page turns the view per animation frame; here we sample the tree.
     const start = sampleTree(process.pid, false);
@@ -200,13 +246,14 @@ async function measurePannellum(args, port, runIndex) {
     const samples = await sampleUntil(rotation, process.pid, false, 1000);
     const rot = await rotation;
     const end = sampleTree(process.pid, false);
+    if (!(rot.frames > 1 && rot.span_ms > 0)) throw new Error(`${viewer.label}: ${rot.frames} frame(s) drawn while turning`);
     result.frames = rot.frames;
     result.fps = (rot.frames - 1) / (rot.span_ms / 1000);
     result.cpu_cores = coresBetween(start, end);
-    result.pss_mb = Math.max(start.pss_mb, end.pss_mb, ...samples.map((s) => s.pss_mb));
+    result.pss_mb = Math.max(start.pss_mb, end.pss_mb, ...samples.map((x) => x.pss_mb));
     result.processes = end.count;
     result.window_s = (end.at - start.at) / 1000;
-    if (runIndex === 0) await page.screenshot({ path: path.join(args.out, 'pannellum.png') });
+    if (runIndex === 0) await page.screenshot({ path: path.join(args.out, `${viewerName}-${sizeTag(size)}.png`) });
   } finally {
     await context.close();
     fs.rmSync(userDataDir, { recursive: true, force: true });
@@ -244,27 +291,26 @@ function countLines(file) {
 // light map redrawn every frame). plain = true: the plain view, no demo and a still sun, so no
 // relighting; the view stands still, which costs panolight the same per frame (it redraws the
 // whole view every frame, whatever the yaw).
-async function measurePanolight(args, runIndex, plain) {
+async function measurePanolight(args, runIndex, plain, size) {
   const bin = args.panolight;
   if (!bin || !fs.existsSync(bin)) throw new Error(`no panolight executable at '${bin}'`);
   const commands = panolightCommands(bin);
-  if (!commands.includes('run')) {
-    if (commands.includes('render')) return measurePanolightRender(args, runIndex);
-    throw new Error(`${bin} has neither 'run' nor 'render' (it has: ${commands.join(' ') || 'none'})`);
-  }
-  const tag = `${plain ? 'plain' : 'demo'}-${runIndex}`;
+  if (!commands.includes('run')) throw new Error(`${bin} has no 'run' (it has: ${commands.join(' ') || 'none'})`);
+  const tag = `${plain ? 'plain' : 'demo'}-${sizeTag(size)}-${runIndex}`;
   const trace = path.join(args.out, `panolight-trace-${tag}.jsonl`);
   fs.rmSync(trace, { force: true });
   // A config of our own, so nothing comes from /etc/panolight/panolight.toml: the demo pans as
-  // fast as the Pannellum page turns; the plain view never falls into the demo.
+  // fast as the browser pages turn (view.follow = pan: the camera follows the pan, not the
+  // patch); the plain view never falls into the demo and holds its view (follow = fixed).
   const config = path.join(args.out, `panolight-${plain ? 'plain' : 'demo'}.toml`);
   fs.writeFileSync(config, `# Written by scripts/peer/peer.mjs for the ${plain ? 'plain view (no demo, still sun)' : 'demo'}.\n` +
-    (plain ? `[demo]\nstart = false\nidle_timeout_s = 0.0\n` : `[demo]\nstart = true\npan_deg_per_s = ${YAW_DEG_PER_S}.0\n`));
+    (plain ? `[demo]\nstart = false\nidle_timeout_s = 0.0\n\n[view]\nfollow = "fixed"\n`
+      : `[demo]\nstart = true\npan_deg_per_s = ${YAW_DEG_PER_S}.0\n\n[view]\nfollow = "pan"\n`));
   // --duration counts from the display's opening, start-up included, so it cannot end a window
   // that starts at the first frame: the driver stops the player with SIGTERM (its clean stop,
   // exit 0) after the window; --duration is only a backstop.
   const duration = args.window + 120;
-  const common = ['--config', config, '--display', 'headless', '--size', `${SIZE.width}x${SIZE.height}`,
+  const common = ['--config', config, '--display', 'headless', '--size', sizeTag(size),
     '--scene', args.scene, ...(plain ? ['--input', 'none'] : ['--demo']), '--clock', 'real', '--fov', String(VFOV_DEG)];
   const argv = ['run', ...common, '--duration', String(duration), '--trace', trace];
   const log = fs.openSync(path.join(args.out, `panolight-${tag}.log`), 'w');
@@ -273,7 +319,7 @@ async function measurePanolight(args, runIndex, plain) {
   const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
   let exit = null;
   exited.then((e) => { exit = e; });
-  const result = { side: plain ? 'panolight_plain' : 'panolight', run: runIndex, loadavg_1min: os.loadavg()[0], command: `panolight ${argv.join(' ')}` };
+  const result = { side: plain ? 'panolight_plain' : 'panolight_demo', size: sizeTag(size), run: runIndex, loadavg_1min: os.loadavg()[0], command: `panolight ${argv.join(' ')}` };
   try {
     // First present: the first trace line (written and flushed after the frame is presented).
     while (!exit && countLines(trace) === 0) {
@@ -294,6 +340,7 @@ async function measurePanolight(args, runIndex, plain) {
     result.fps = result.frames / ((end.at - start.at) / 1000);
     result.cpu_cores = coresBetween(start, end);
     result.pss_mb = Math.max(start.pss_mb, end.pss_mb, ...samples.map((s) => s.pss_mb));
+    result.rss_mb = Math.max(start.rss_mb, end.rss_mb, ...samples.map((s) => s.rss_mb));
     result.processes = end.count;
     result.window_s = (end.at - start.at) / 1000;
     child.kill('SIGTERM');
@@ -316,34 +363,11 @@ async function measurePanolight(args, runIndex, plain) {
   }
   const m = /first frame presented ([0-9.]+) ms after/.exec(fs.readFileSync(path.join(args.out, `panolight-${tag}.log`), 'utf8'));
   if (m) result.first_present_logged_s = Number(m[1]) / 1000; // from the display's opening, not the exec
-  if (runIndex === 0) result.gl = { renderer: panolightGlRenderer(bin, common) };
+  if (runIndex === 0) {
+    result.gl = { renderer: panolightGlRenderer(bin, common) };
+    checkLlvmpipe(`panolight ${plain ? 'plain' : 'demo'} ${sizeTag(size)}`, result.gl.renderer);
+  }
   return result;
-}
-
-// STAND-IN until `panolight run` exists: one `panolight render` of the same view, launch to exit
-// (open the display, load the panorama, light map, one view, read back, write a PNG). Its
-// "first frame" is an upper bound of run's; PSS and CPU cover the whole short life; no fps.
-async function measurePanolightRender(args, runIndex) {
-  const png = path.join(args.out, 'panolight-render.png');
-  const argv = ['render', '--scene', args.scene, '--view', `0,0,${VFOV_DEG}`, '--size', `${SIZE.width}x${SIZE.height}`,
-    '--display', 'headless', '--out', png];
-  const launchAt = epochMs();
-  const child = spawn(args.panolight, argv, { stdio: ['ignore', 'pipe', 'pipe'] });
-  let text = '';
-  child.stdout.on('data', (d) => { text += d; });
-  child.stderr.on('data', (d) => { text += d; });
-  const exited = new Promise((resolve) => child.on('close', (code, signal) => resolve({ code, signal })));
-  const first = sampleTree(child.pid, true);
-  const samples = await sampleUntil(exited, child.pid, true, 10);
-  const e = await exited;
-  const wall = (epochMs() - launchAt) / 1000;
-  fs.writeFileSync(path.join(args.out, `panolight-render-${runIndex}.log`), text);
-  if (e.code !== 0) throw new Error(`panolight render exited with ${e.code ?? e.signal}: ${text.trim().split('\n').pop()}`);
-  const last = samples.length ? samples[samples.length - 1] : first;
-  return { side: 'panolight', run: runIndex, stand_in: true, command: `panolight ${argv.join(' ')}`,
-    first_frame_s: wall, first_frame_cpu_s: ticksOf(last) / CLK_TCK, fps: NaN, cpu_cores: coresBetween(first, last), window_s: (last.at - first.at) / 1000,
-    pss_mb: Math.max(first.pss_mb, ...samples.map((x) => x.pss_mb)), processes: last.count,
-    gl: { renderer: 'see the run command, once it exists' } };
 }
 
 // The GL renderer: panolight logs "BACKEND: GL_VERSION, GL_RENDERER" at debug level, so one
@@ -366,87 +390,125 @@ const median = (xs) => {
   return v.length % 2 ? v[v.length >> 1] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
 };
 
-// ratio: how many times better panolight is (> 1: panolight better), so every row reads alike.
+const SIDES = ['pannellum', 'marzipano', 'panolight_demo', 'panolight_plain'];
+const SIDE_LABELS = { pannellum: 'Pannellum', marzipano: 'Marzipano', panolight_demo: 'panolight demo', panolight_plain: 'panolight plain' };
+// rss_mb is panolight's alone (one process; an RSS sum over Chromium's processes would count
+// its shared pages many times): NA for the browsers.
 const METRICS = [
-  { key: 'first_frame_s', label: 'launch to first frame (s)', better: 'lower', digits: 3 },
+  { key: 'first_frame_s', label: 'launch to first frame (s)', digits: 2 },
   // CPU seconds spent from launch to the first frame: start-up work, little disturbed by a busy machine.
-  { key: 'first_frame_cpu_s', label: 'CPU to first frame (s)', better: 'lower', digits: 2 },
-  { key: 'fps', label: 'frames per second, turning', better: 'higher', digits: 1 },
-  { key: 'pss_mb', label: 'PSS, whole process tree (MB)', better: 'lower', digits: 0 },
-  { key: 'cpu_cores', label: 'CPU while turning (cores)', better: 'lower', digits: 2 },
+  { key: 'first_frame_cpu_s', label: 'CPU to first frame (s)', digits: 2 },
+  { key: 'fps', label: 'frames per second, turning', digits: 1 },
+  { key: 'pss_mb', label: 'PSS, whole process tree (MB)', digits: 0 },
+  { key: 'rss_mb', label: 'RSS, panolight (MB)', digits: 0, only: ['panolight_demo', 'panolight_plain'] },
+  { key: 'cpu_cores', label: 'CPU while turning (cores)', digits: 2 },
   // CPU time per frame: what a frame costs, the figure a busy shared machine disturbs least.
-  { key: 'cpu_ms_per_frame', label: 'CPU per frame (ms)', better: 'lower', digits: 0 },
+  { key: 'cpu_ms_per_frame', label: 'CPU per frame (ms)', digits: 0 },
+  { key: 'loadavg_1min', label: 'load average (1 min) before', digits: 1, zeroOk: true },
 ];
 const withCpuPerFrame = (r) => ({ ...r, cpu_ms_per_frame: r.cpu_cores * 1000 / r.fps });
+
+// Issue 12's targets, panolight against the browsers on the same image, size and GL:
+// value = the ratio named, met when it reaches the goal.
+const TARGETS = [
+  { key: 'fps_vs_marzipano', label: 'fps / Marzipano fps', goal: 3, atLeast: true,
+    value: (m, mode) => m[mode].fps / m.marzipano.fps },
+  { key: 'fps_vs_pannellum', label: 'fps / Pannellum fps', goal: 5, atLeast: true,
+    value: (m, mode) => m[mode].fps / m.pannellum.fps },
+  { key: 'first_frame_vs_pannellum', label: 'first frame / Pannellum first frame', goal: 0.25, atLeast: false,
+    value: (m, mode) => m[mode].first_frame_s / m.pannellum.first_frame_s },
+  { key: 'rss_vs_pannellum_pss', label: 'panolight RSS / Pannellum PSS', goal: 1 / 3, atLeast: false,
+    value: (m, mode) => m[mode].rss_mb / m.pannellum.pss_mb },
+];
 
 function csvField(s) {
   s = String(s);
   return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
+const fmt = (x, d) => (Number.isFinite(x) ? x.toFixed(d) : 'NA');
 
-// Rows KEY (Pannellum against panolight's demo) and KEY_plain (against panolight's plain view,
-// when measured); the Pannellum column is the same in both.
-function writeResults(args, pann, pano, plain, panoError, setup) {
-  pann = pann.map(withCpuPerFrame);
-  pano = pano.map(withCpuPerFrame);
-  plain = plain.map(withCpuPerFrame);
-  const rows = [['metric', 'pannellum', 'panolight', 'ratio']];
-  const table = [];
-  const fmt = (x, d) => (Number.isFinite(x) ? x.toFixed(d) : 'NA');
-  for (const [suffix, runs, note] of [['', pano, 'demo'], ['_plain', plain, 'plain']]) {
-    if (suffix && !runs.length) continue;
-    for (const m of METRICS) {
-      const a = median(pann.map((r) => r[m.key]));
-      const b = median(runs.map((r) => r[m.key]));
-      const ratio = m.better === 'higher' ? b / a : a / b;
-      rows.push([m.key + suffix, fmt(a, m.digits + 1), fmt(b, m.digits + 1), fmt(ratio, 2)]);
-      table.push([`${m.label} [${note}]`, fmt(a, m.digits), fmt(b, m.digits), Number.isFinite(ratio) ? `${ratio.toFixed(1)}x` : 'NA']);
+// medians[size][side][metric] over the runs.
+function mediansOf(results) {
+  const out = {};
+  for (const size of SIZES.map(sizeTag)) {
+    out[size] = {};
+    for (const side of SIDES) {
+      const runs = results.filter((r) => r.size === size && r.side === side).map(withCpuPerFrame);
+      out[size][side] = { runs: runs.length, gl: runs[0]?.gl?.renderer ?? 'NA' };
+      for (const m of METRICS) out[size][side][m.key] = median(runs.map((r) => r[m.key]));
     }
   }
-  rows.push(['gl_renderer', pann[0]?.gl?.renderer ?? 'NA', pano[0]?.gl?.renderer ?? 'NA', '']);
-  rows.push(['runs', String(pann.length), String(pano.length), '']);
-  rows.push(['command', 'chromium+pannellum', pano[0]?.stand_in ? 'STAND-IN: panolight render (one frame, no fps)' : 'panolight run', '']);
-  fs.writeFileSync(path.join(args.out, 'peer.csv'), rows.map((r) => r.map(csvField).join(',')).join('\n') + '\n');
-  fs.writeFileSync(path.join(args.out, 'peer.json'), JSON.stringify({ setup, pannellum: pann, panolight: pano,
-    panolight_plain: plain, panolight_error: panoError }, null, 2) + '\n');
-
-  const w = [40, 10, 10, 7];
-  const line = (cells) => cells.map((c, i) => (i === 0 ? c.padEnd(w[i]) : c.padStart(w[i]))).join('  ');
-  console.log(`\npeer: ${args.quick ? 'QUICK (timings not meaningful) ' : ''}median of ${args.runs} run(s), ` +
-    `${SIZE.width}x${SIZE.height}, ${args.window} s turning at ${YAW_DEG_PER_S} deg/s, vertical fov ${VFOV_DEG} (hfov ${HFOV_DEG.toFixed(1)})`);
-  console.log(line(['metric', 'Pannellum', 'panolight', 'ratio']));
-  for (const r of table) console.log(line(r));
-  console.log(`Pannellum GL: ${pann[0]?.gl?.renderer ?? 'NA'}`);
-  console.log(`panolight GL: ${pano[0]?.gl?.renderer ?? 'NA'}`);
-  if (panoError) console.log(`panolight: NOT MEASURED: ${panoError}`);
-  if (pano[0]?.stand_in) console.log(`panolight: STAND-IN (no 'run' yet): ${pano[0].command}`);
-  console.log(`[demo]: panolight's demo, view turning and the sun patch relit every frame; [plain]: no demo, still sun, no relighting`);
-  console.log(`load average (1 min) before each side: ${[...pann, ...pano, ...plain].map((r) => r.loadavg_1min.toFixed(1)).join(' ')} on ${os.cpus().length} cores`);
-  console.log(`ratio: how many times better panolight is (> 1: panolight better)`);
-  console.log(`wrote ${path.join(args.out, 'peer.csv')} and peer.json`);
+  return out;
 }
 
-// The CSV check that --quick (CI) relies on: the header, and each metric row (KEY, and KEY_plain
-// unless panolight ran as the stand-in) with four fields and positive numbers. The stand-in has
-// no fps, so its fps and CPU-per-frame cells may be NA.
-function checkCsv(file) {
-  const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
-  if (lines[0] !== 'metric,pannellum,panolight,ratio') return `${file}:1: header is '${lines[0]}'`;
-  const standIn = lines.some((l) => l.startsWith('command,') && l.includes('STAND-IN'));
-  for (const suffix of standIn ? [''] : ['', '_plain']) {
-    for (const m of METRICS) {
-      const key = m.key + suffix;
-      const i = lines.findIndex((l) => l.startsWith(`${key},`));
-      if (i < 0) return `${file}: no row '${key}'`;
-      const cells = lines[i].split(',');
-      if (cells.length !== 4) return `${file}:${i + 1}: ${cells.length} fields, want 4`;
-      for (const [j, c] of cells.slice(1).entries()) {
-        if (standIn && (m.key === 'fps' || m.key === 'cpu_ms_per_frame') && j > 0 && c === 'NA') continue;
-        const v = Number(c);
-        if (!(Number.isFinite(v) && v > 0)) return `${file}:${i + 1}: '${c}' is not a positive number`;
+function writeResults(args, results, error, setup) {
+  const med = mediansOf(results);
+  const rows = [['size', 'metric', ...SIDES]];
+  const targets = [['size', 'target', 'panolight', 'value', 'goal', 'met']];
+  const w = [34, 10, 10, 15, 15];
+  const line = (cells) => cells.map((c, i) => (i === 0 ? c.padEnd(w[i]) : c.padStart(w[i]))).join('  ');
+  console.log(`\npeer: ${args.quick ? 'QUICK (timings not meaningful) ' : ''}median of ${args.runs} run(s), ` +
+    `${args.window} s turning at ${YAW_DEG_PER_S} deg/s, vertical fov ${VFOV_DEG}`);
+  for (const size of SIZES.map(sizeTag)) {
+    const m = med[size];
+    console.log(`\n${size}`);
+    console.log(line(['metric', ...SIDES.map((x) => SIDE_LABELS[x])]));
+    for (const k of METRICS) {
+      rows.push([size, k.key, ...SIDES.map((x) => fmt(m[x][k.key], k.digits + 1))]);
+      console.log(line([k.label, ...SIDES.map((x) => fmt(m[x][k.key], k.digits))]));
+    }
+    rows.push([size, 'gl_renderer', ...SIDES.map((x) => m[x].gl)]);
+    rows.push([size, 'runs', ...SIDES.map((x) => String(m[x].runs))]);
+    for (const t of TARGETS) {
+      for (const mode of ['panolight_demo', 'panolight_plain']) {
+        const v = t.value(m, mode);
+        const met = Number.isFinite(v) && (t.atLeast ? v >= t.goal : v <= t.goal);
+        targets.push([size, t.key, mode.replace('panolight_', ''), fmt(v, 3), fmt(t.goal, 3), met ? 'yes' : 'no']);
+        console.log(`  target ${t.label} [${mode.replace('panolight_', '')}]: ${fmt(v, 2)} ` +
+          `(goal ${t.atLeast ? '>=' : '<='} ${fmt(t.goal, 2)}): ${met ? 'MET' : 'NOT MET'}`);
       }
     }
   }
+  fs.writeFileSync(path.join(args.out, 'peer.csv'), rows.map((r) => r.map(csvField).join(',')).join('\n') + '\n');
+  fs.writeFileSync(path.join(args.out, 'targets.csv'), targets.map((r) => r.map(csvField).join(',')).join('\n') + '\n');
+  fs.writeFileSync(path.join(args.out, 'peer.json'), JSON.stringify({ setup, medians: med, results, error }, null, 2) + '\n');
+  console.log('\nGL renderer strings (every side must read llvmpipe):');
+  for (const side of SIDES) console.log(`  ${SIDE_LABELS[side]}: ${med[sizeTag(SIZES[0])][side].gl}`);
+  console.log(`load average (1 min, 5 min, 15 min) at start ${setup.loadavg_at_start.map((x) => x.toFixed(1)).join(' ')}, ` +
+    `at end ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}, on ${os.cpus().length} cores`);
+  console.log(`[demo]: panolight's demo, view turning and the sun patch relit every frame; [plain]: no demo, still sun, still view`);
+  if (error) console.log(`peer: FAILED: ${error}`);
+  console.log(`wrote ${path.join(args.out, 'peer.csv')}, targets.csv and peer.json`);
+}
+
+// The CSV check that --quick (CI) relies on: the header, and for each size each metric row
+// with one field per side holding a positive number (rss_mb: NA for the browsers; the load
+// average may be 0), a renderer row naming llvmpipe for every side, and targets.csv's rows.
+function checkCsv(out) {
+  const file = path.join(out, 'peer.csv');
+  const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+  const header = ['size', 'metric', ...SIDES].join(',');
+  if (lines[0] !== header) return `${file}:1: header is '${lines[0]}', want '${header}'`;
+  for (const size of SIZES.map(sizeTag)) {
+    for (const m of METRICS) {
+      const i = lines.findIndex((l) => l.startsWith(`${size},${m.key},`));
+      if (i < 0) return `${file}: no row '${size},${m.key}'`;
+      const cells = lines[i].split(',');
+      if (cells.length !== 2 + SIDES.length) return `${file}:${i + 1}: ${cells.length} fields, want ${2 + SIDES.length}`;
+      for (const [j, c] of cells.slice(2).entries()) {
+        if (m.only && !m.only.includes(SIDES[j])) {
+          if (c !== 'NA') return `${file}:${i + 1}: '${c}' for ${SIDES[j]}, want NA`;
+          continue;
+        }
+        const v = Number(c);
+        if (!(Number.isFinite(v) && (v > 0 || (m.zeroOk && v === 0)))) return `${file}:${i + 1}: '${c}' (${SIDES[j]}) is not a positive number`;
+      }
+    }
+    const gl = lines.find((l) => l.startsWith(`${size},gl_renderer,`));
+    if (!gl || (gl.match(/llvmpipe/gi) || []).length < SIDES.length) return `${file}: ${size}: not every renderer reads llvmpipe: ${gl}`;
+  }
+  const t = fs.readFileSync(path.join(out, 'targets.csv'), 'utf8').trim().split('\n');
+  if (t.length !== 1 + SIZES.length * TARGETS.length * 2) return `${out}/targets.csv: ${t.length - 1} rows, want ${SIZES.length * TARGETS.length * 2}`;
   return '';
 }
 
@@ -455,46 +517,41 @@ async function main() {
   fs.mkdirSync(args.out, { recursive: true });
   if (!args.image || !fs.existsSync(args.image)) die(`no panorama image '${args.image}'`);
   if (!fs.existsSync(CHROMIUM)) die(`${CHROMIUM} not found (apt-get install chromium)`);
-  const chromiumVersion = execFileSync(CHROMIUM, ['--version']).toString().trim();
-  const setup = { image: args.image, scene: args.scene, size: SIZE, vfov_deg: VFOV_DEG, hfov_deg: HFOV_DEG, yaw_deg_per_s: YAW_DEG_PER_S,
-    window_s: args.window, runs: args.runs, quick: args.quick, chromium: chromiumVersion,
-    pannellum: JSON.parse(fs.readFileSync(path.join(here, 'node_modules', 'pannellum', 'package.json'))).version,
-    playwright_core: JSON.parse(fs.readFileSync(path.join(here, 'node_modules', 'playwright-core', 'package.json'))).version,
-    cpus: os.cpus().length, loadavg_at_start: os.loadavg() };
+  args.imageSize = imageSize(args.image);
+  const chromiumVersion = execFileSync(CHROMIUM, ['--version'], { stdio: ['ignore', 'pipe', 'ignore'] }).toString().trim();
+  const version = (name) => JSON.parse(fs.readFileSync(path.join(here, 'node_modules', name, 'package.json'))).version;
+  const setup = { image: args.image, image_size: args.imageSize, scene: args.scene, sizes: SIZES, vfov_deg: VFOV_DEG,
+    yaw_deg_per_s: YAW_DEG_PER_S, window_s: args.window, runs: args.runs, quick: args.quick, chromium: chromiumVersion,
+    chromium_gl_flags: ANGLE_FLAGS, pannellum: version('pannellum'), marzipano: version('marzipano'),
+    playwright_core: version('playwright-core'), cpus: os.cpus().length, loadavg_at_start: os.loadavg(),
+    started_utc: new Date().toISOString() };
 
   const server = await startServer(args.image);
   const port = server.address().port;
-  const pann = [], pano = [], plain = [];
-  let panoError = '';
+  const results = [];
+  let error = '';
   try {
+    // Every side at both sizes in each run, one after another, so the load is alike for all.
     for (let i = 0; i < args.runs; i++) {
-      console.log(`peer: run ${i + 1}/${args.runs}: Pannellum in Chromium ...`);
-      pann.push(await measurePannellum(args, port, i));
-      await sleep(1000);
-      if (!panoError) {
-        console.log(`peer: run ${i + 1}/${args.runs}: panolight ...`);
-        try {
-          const demo = await measurePanolight(args, i, false);
-          pano.push(demo);
-          if (!demo.stand_in) {
-            await sleep(1000);
-            console.log(`peer: run ${i + 1}/${args.runs}: panolight, plain view ...`);
-            plain.push(await measurePanolight(args, i, true));
-          }
-        } catch (e) {
-          panoError = e.message;
-          console.error(`peer: panolight: ${panoError}`);
+      for (const size of SIZES) {
+        for (const side of SIDES) {
+          console.log(`peer: run ${i + 1}/${args.runs}: ${sizeTag(size)} ${SIDE_LABELS[side]} (load ${os.loadavg()[0].toFixed(1)}) ...`);
+          if (side in BROWSER_VIEWERS) results.push(await measureBrowser(args, port, i, side, size));
+          else results.push(await measurePanolight(args, i, side === 'panolight_plain', size));
+          await sleep(1000);
         }
       }
-      await sleep(1000);
     }
+  } catch (e) {
+    error = e.message;
+    console.error(`peer: ${error}`);
   } finally {
     server.close();
   }
-  writeResults(args, pann, pano, plain, panoError, setup);
-  const bad = checkCsv(path.join(args.out, 'peer.csv'));
+  writeResults(args, results, error, setup);
+  if (error) process.exit(1);
+  const bad = checkCsv(args.out);
   if (bad) die(`CSV not well formed: ${bad}`);
-  if (panoError) process.exit(1);
 }
 
 main().catch((e) => die(e.stack || String(e)));

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# run.sh: the peer measurement (issue 6, docs/peer.md). Shows one equirectangular panorama at
-# 1920x1080 in Pannellum inside Debian's headless Chromium and in `panolight run --display
-# headless`, and writes OUT/peer.csv (metric,pannellum,panolight,ratio) plus a printed table.
-# Installs what it lacks: Debian's chromium (apt-get) and playwright-core + pannellum (npm ci,
-# exact versions from package-lock.json). It never downloads a browser.
+# run.sh: the peer measurement (issues 6 and 12, docs/peer.md). Shows one equirectangular panorama
+# at 1280x720 and 1920x1080 in Pannellum and Marzipano inside Debian's headless Chromium (WebGL on
+# llvmpipe via ANGLE gl-egl; fails if a renderer string is not llvmpipe) and in `panolight run`
+# (demo and plain), and writes OUT/peer.csv, OUT/targets.csv, OUT/peer.json plus printed tables.
+# Installs what it lacks: Debian's chromium (apt-get) and playwright-core, pannellum, marzipano
+# (npm ci, exact versions from package-lock.json). It never downloads a browser.
 # Usage: scripts/peer/run.sh [--quick] [--out DIR] [--panolight PATH] [--image FILE]
 #                            [--runs N] [--window SECONDS]
 #   --quick      about 1 s per side; checks only that the CSV is produced and well formed (CI)
@@ -23,7 +24,7 @@ while [ $# -gt 0 ]; do
     --panolight) panolight="${2:?--panolight needs a path}"; shift ;;
     --image) image="${2:?--image needs a file}"; shift ;;
     --runs|--window) pass+=("$1" "${2:?$1 needs a value}"); shift ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -47,7 +48,7 @@ installed_ok() {
       if (require(process.argv[1] + "/node_modules/" + name + "/package.json").version !== v) process.exit(1);' "$here" 2>/dev/null
 }
 if ! installed_ok; then
-  echo "run.sh: npm ci (playwright-core, pannellum)"
+  echo "run.sh: npm ci (playwright-core, pannellum, marzipano)"
   (cd "$here" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
