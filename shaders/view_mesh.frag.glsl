@@ -13,7 +13,13 @@ uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
 void main() {
     // (y^2 - its linear interpolation): the parabola between rows; 1/rho - 1: the chord's sag.
     vec2 k = vec2(v_p.y * v_p.y - v_p.w, inversesqrt(dot(v_p.xz, v_p.xz)) - 1.0);
+#if defined(PL_PROBE_NO_CORRECTION)
+    vec4 colour = PL_TEX(u_photo, v_tc.xy); // bench render's probe: rows off by the sag
+#elif defined(PL_PROBE_NO_TEXTURE)
+    vec4 colour = vec4(fract(v_tc.x), v_tc.y + dot(v_tc.zw, k), 0.5, 1.0); // probe: no fetch
+#else
     vec4 colour = PL_TEX(u_photo, vec2(v_tc.x, v_tc.y + dot(v_tc.zw, k)));
+#endif
 #ifdef PL_LIGHT
     // The light map is grey (one channel where the GPU renders to R8).
     float light = PL_TEX(u_light, vec2(v_ltc.x, v_ltc.y + dot(v_ltc.zw, k))).r;

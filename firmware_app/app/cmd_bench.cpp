@@ -1,8 +1,10 @@
 // cmd_bench.cpp: `panolight bench render` times, in one run, at 1280x720 and 1920x1080 (headless
 // FBO): a bare fullscreen textured blit of the same size, the view alone, the view with the sun
 // patch, and the full frame (view turning and sun relit every frame), and prints the medians and
-// each row's median ratio to the blit (aims: view <= 1.3 x blit, full frame <= 1.5 x). Every
-// draw ends in glFinish, so the time is the GPU's, not the command queue's.
+// each row's median ratio to the blit (aims: view <= 1.3 x blit, full frame <= 1.5 x); with
+// --probes also the view with one part of its per-pixel work left out (render/view_pass.h's
+// ViewProbe), which says where its time goes. Every draw ends in glFinish, so the time is the
+// GPU's, not the command queue's.
 #include <CLI/CLI.hpp>
 #include <GLES2/gl2.h>
 #include <algorithm>
@@ -24,7 +26,7 @@ namespace {
 
 struct BenchArgs {
     std::string what = "render", image, scene = "content/brick_room/scene.toml";
-    bool synthetic = false;
+    bool synthetic = false, probes = false;
     int frames = 40;
 };
 
@@ -214,6 +216,22 @@ int run_bench(const BenchArgs& a) {
                             renderer.set_light(std::nullopt, &draw_error);
                             view(i);
                         }, {}, {}});
+        // Where the view's time goes: the photo-only view with one part of its per-pixel work left
+        // out (wrong pictures, timed only); a row's gap to "view, photo only" is that part. Before
+        // the lit rows, so that the mesh line below still describes the full frame's last view.
+        auto probe = [&](ViewProbe p) {
+            return [&, p](int i) {
+                renderer.set_light(std::nullopt, &draw_error);
+                renderer.set_view_probe(p);
+                view(i);
+                renderer.set_view_probe(ViewProbe::none);
+            };
+        };
+        if (a.probes) {
+            rows.push_back({"probe: view, bilinear everywhere", probe(ViewProbe::bilinear_everywhere), {}, {}});
+            rows.push_back({"probe: view, no row correction", probe(ViewProbe::no_row_correction), {}, {}});
+            rows.push_back({"probe: view, no texture fetch", probe(ViewProbe::no_texture), {}, {}});
+        }
         if (lit) {
             rows.push_back({"view + sun patch (still sun)", [&](int i) {
                                 sun(last_sun);
@@ -262,6 +280,8 @@ CommandRun setup_bench(CLI::App& sub) {
     sub.add_option("--scene", a->scene, "Scene to view and light (default: the bundled room, from the source tree)");
     sub.add_option("--image", a->image, "A panorama to view instead (cylindrical, top pi/4; no sun rows)");
     sub.add_flag("--synthetic", a->synthetic, "View a synthetic 8192x2048 instead (minified: trilinear; no sun rows)");
+    sub.add_flag("--probes", a->probes,
+                 "Add probe rows: the view without trilinear bands, row correction or texture fetch (wrong pictures, timed only)");
     return [a]() { return run_bench(*a); };
 }
 

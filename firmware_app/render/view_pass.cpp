@@ -157,8 +157,11 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     PanoramaFrame frame = frame_in;
     frame.yaw_deg = 0.0;
     const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
-    const GlProgram* plain = program("");
-    const GlProgram* lit = light ? program(light_defines(light, composite)) : nullptr;
+    const std::string probe = probe_ == ViewProbe::no_row_correction ? "#define PL_PROBE_NO_CORRECTION 1\n"
+                              : probe_ == ViewProbe::no_texture      ? "#define PL_PROBE_NO_TEXTURE 1\n"
+                                                                     : "";
+    const GlProgram* plain = program(probe);
+    const GlProgram* lit = light ? program(probe + light_defines(light, composite)) : nullptr;
     if (!plain || (light && !lit)) {
         *error = build_error_;
         return false;
@@ -188,7 +191,7 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
         for (const bool trilinear : {false, true}) {
             bool filter_set = false;
             for (const MeshPiece& piece : mesh.pieces) {
-                if (piece.lit != want_lit || piece.index_count == 0 || (piece.minifies && pano.mipmapped) != trilinear)
+                if (piece.lit != want_lit || piece.index_count == 0 || (piece.minifies && pano.mipmapped && probe_ != ViewProbe::bilinear_everywhere) != trilinear)
                     continue;
                 if (!filter_set) {
                     set_min_filter(pano, trilinear);

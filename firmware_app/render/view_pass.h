@@ -40,6 +40,16 @@ struct CompositeOptions {
     glm::dvec3 colour{1.0, 0.96, 0.88}; // alpha: the sunlight colour blended in at alpha = gain * light
 };
 
+// Benchmark probes (`panolight bench render` only): each leaves one part of the view pass's
+// per-pixel work out, so that a row's cost against the full view says what that part costs.
+// Anything but none draws a wrong picture.
+enum class ViewProbe {
+    none,
+    bilinear_everywhere, // no trilinear bands: aliased where the view minifies
+    no_row_correction,   // the interpolated texture coordinate as it comes: rows off by the sag
+    no_texture,          // no photo fetch: the coordinate as a colour (raster and varyings alone)
+};
+
 class ViewPass {
 public:
     ViewPass() = default;
@@ -58,6 +68,7 @@ public:
     int mesh_triangles() const { return mesh_triangles_; }
     bool bilinear_only() const { return bilinear_only_; }
     bool caps_drawn() const { return caps_drawn_; }
+    void set_probe(ViewProbe probe) { probe_ = probe; }
 
 private:
     // The program for these #defines, built on first use (null and build_error_ on failure):
@@ -75,6 +86,7 @@ private:
     int tiles_drawn_ = 0;
     int mesh_vertices_ = 0, mesh_triangles_ = 0;
     bool bilinear_only_ = false, caps_drawn_ = false;
+    ViewProbe probe_ = ViewProbe::none;
     // The min filter each tile texture has now (glTexParameteri only on a change).
     std::map<unsigned, bool> trilinear_now_;
 };
