@@ -20,6 +20,7 @@
 #include "render/blit_pass.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "base/units.h"
 
 namespace pl {
 namespace {
@@ -135,7 +136,7 @@ bool load_bench_panorama(const BenchArgs& a, PanoramaRenderer* renderer, Scene* 
     if (a.synthetic || !a.image.empty()) {
         PanoramaFrame frame;
         frame.projection = Projection::cylindrical;
-        frame.top = 3.14159265358979323846 / 4;
+        frame.top = kPi / 4;
         frame.bottom = -frame.top;
         *source = a.synthetic ? "synthetic 8192x2048 cylindrical" : a.image + " (cylindrical, top pi/4)";
         return a.synthetic ? renderer->load_panorama(synthetic_panorama(), frame, error)

@@ -1,12 +1,12 @@
 // camera.cpp: camera rays and the view clamp (see camera.h).
 #include "render/camera.h"
+#include "base/units.h"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace pl {
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // Highest and lowest t = y / sqrt(x^2 + z^2) over the view's border (t has no interior extremum
 // over the image rectangle for views that do not contain a pole).
@@ -39,7 +39,7 @@ bool fits(const PanoramaFrame& f, const Camera& c, double aspect) {
 void pitch_limits(const PanoramaFrame& f, double vfov, double aspect, double* lo, double* hi) {
     Camera c{0.0, 0.0, vfov};
     // fits() is monotone in pitch on either side of the best pitch; bisect both edges.
-    double best = std::atan(0.5 * (f.top + f.bottom)) / kDeg;
+    double best = std::atan(0.5 * (f.top + f.bottom)) / kDegToRad;
     c.pitch_deg = best;
     if (!fits(f, c, aspect)) {
         *lo = 1;
@@ -63,11 +63,11 @@ void pitch_limits(const PanoramaFrame& f, double vfov, double aspect, double* lo
 } // namespace
 
 CameraRays camera_rays(const Camera& c, double aspect) {
-    const double yaw = c.yaw_deg * kDeg, pitch = c.pitch_deg * kDeg;
+    const double yaw = c.yaw_deg * kDegToRad, pitch = c.pitch_deg * kDegToRad;
     const glm::dvec3 forward(std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw));
     const glm::dvec3 right(std::cos(yaw), 0.0, std::sin(yaw));
     const glm::dvec3 up = glm::cross(right, forward);
-    const double tv = std::tan(0.5 * c.vfov_deg * kDeg);
+    const double tv = std::tan(0.5 * c.vfov_deg * kDegToRad);
     return {forward, right * (tv * aspect), up * tv};
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include "base/log.h"
+#include "base/units.h"
 
 namespace pl {
 namespace {
@@ -13,7 +14,7 @@ constexpr double kSunHalfAngleDeg = 0.265;
 
 void set_frame_uniform(int loc, const PanoramaFrame& f) {
     glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom),
-                float(f.yaw_deg * 3.14159265358979323846 / 180.0));
+                float(f.yaw_deg * kPi / 180.0));
 }
 } // namespace
 
@@ -310,7 +311,7 @@ bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const Ligh
     const glm::vec3 to_sun(sun_direction(light.azimuth_deg, light.elevation_deg));
     const glm::vec3 lp = point ? glm::vec3(light.position) : to_sun;
     glUniform3f(prog.uniform("u_light"), lp.x, lp.y, lp.z);
-    const double soft = options.sun_disc && !point ? std::tan(kSunHalfAngleDeg * 3.14159265358979323846 / 180.0) : 0.0;
+    const double soft = options.sun_disc && !point ? std::tan(kSunHalfAngleDeg * kPi / 180.0) : 0.0;
     glUniform1f(prog.uniform("u_soft"), float(soft));
     for (const Beam& beam : beams) {
         if (int(beam.planes.size()) > max_planes_) {

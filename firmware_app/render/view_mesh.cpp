@@ -2,13 +2,12 @@
 #include "render/view_mesh.h"
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include "render/view_pass.h"
+#include "base/units.h"
 
 namespace pl {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 // What the view can see: u (unwrapped, u0 < u1, at most one turn) and cylinder height y, and
 // whether it reaches past the caps' elevation above or below.

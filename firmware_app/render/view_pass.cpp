@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include "render/view_mesh.h"
+#include "base/units.h"
 
 namespace pl {
 
@@ -120,7 +121,7 @@ bool ViewPass::draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame
     glUseProgram(prog.id());
     set_camera(prog, rays, width, height);
     glUniform4f(prog.uniform("u_frame"), frame.projection == Projection::cylindrical ? 1.f : 0.f, float(frame.top),
-                float(frame.bottom), float(frame.yaw_deg * 3.14159265358979323846 / 180.0));
+                float(frame.bottom), float(frame.yaw_deg * kPi / 180.0));
     glUniform2f(prog.uniform("u_pano_size"), float(pano.width), float(pano.height));
     if (light) set_light_uniforms(prog, *light, composite);
     glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);

@@ -31,19 +31,15 @@ if(DRM_FOUND)
   target_compile_features(hwsim_kms_probe PRIVATE cxx_std_20)
   target_link_libraries(hwsim_kms_probe PRIVATE pl_warnings PkgConfig::DRM)
 endif()
-if(TARGET pl_render)
-  # Host side: a QMP screendump against the headless render of the same frame.
-  add_executable(hwsim_compare_screen hwsim_compare_screen.cpp)
-  target_compile_features(hwsim_compare_screen PRIVATE cxx_std_20)
-  target_link_libraries(hwsim_compare_screen PRIVATE pl_render pl_warnings)
-endif()
+# Host side: a QMP screendump against the headless render of the same frame.
+add_executable(hwsim_compare_screen hwsim_compare_screen.cpp)
+target_compile_features(hwsim_compare_screen PRIVATE cxx_std_20)
+target_link_libraries(hwsim_compare_screen PRIVATE pl_render pl_warnings)
 
-if(TARGET pl_input)
-  # The app's own backends (libgpiod, hidapi) against the guest's kernel, without the run loop.
-  add_executable(hwsim_input_events hwsim_input_events.cpp)
-  target_compile_features(hwsim_input_events PRIVATE cxx_std_20)
-  target_link_libraries(hwsim_input_events PRIVATE pl_input pl_warnings)
-endif()
+# The app's own backends (libgpiod, hidapi) against the guest's kernel, without the run loop.
+add_executable(hwsim_input_events hwsim_input_events.cpp)
+target_compile_features(hwsim_input_events PRIVATE cxx_std_20)
+target_link_libraries(hwsim_input_events PRIVATE pl_input pl_warnings)
 
 # A 256-pixel-wide copy of the bundled room's panorama: the light map is as wide as the
 # panorama, and at 4096 pixels llvmpipe under TCG needs over a second a frame, long enough for
@@ -68,18 +64,12 @@ set(hwsim_env
 if(HIDAPI_FOUND)
   list(APPEND hwsim_env HWSIM_HID_PROBE=$<TARGET_FILE:hwsim_hid_probe>)
 endif()
-if(TARGET hwsim_input_events)
-  list(APPEND hwsim_env HWSIM_INPUT_EVENTS=$<TARGET_FILE:hwsim_input_events>)
-endif()
-if(TARGET panolight)
-  list(APPEND hwsim_env PANOLIGHT_BIN=$<TARGET_FILE:panolight>)
-endif()
-if(TARGET hwsim_kms_probe)
+list(APPEND hwsim_env HWSIM_INPUT_EVENTS=$<TARGET_FILE:hwsim_input_events>)
+list(APPEND hwsim_env PANOLIGHT_BIN=$<TARGET_FILE:panolight>)
+if(DRM_FOUND)
   list(APPEND hwsim_env HWSIM_KMS_PROBE=$<TARGET_FILE:hwsim_kms_probe>)
 endif()
-if(TARGET hwsim_compare_screen)
-  list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
-endif()
+list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
 
 # hwsim_add_test(NAME SCRIPT): one guest boot running tests/hwsim/SCRIPT; its trace files and the
 # guest console stay in the build tree under hwsim-work/NAME.
@@ -99,18 +89,16 @@ if(HIDAPI_FOUND)
 endif()
 
 # The app's input backends (pl_input) against the kernel.
-if(TARGET hwsim_input_events)
-  if(GPIOD_FOUND)
-    hwsim_add_test(input_gpio input_gpio.sh)
-  endif()
-  if(HIDAPI_FOUND)
-    hwsim_add_test(input_hid input_hid.sh)
-  endif()
-  if(GPIOD_FOUND)
-    # Bouncing clicks, with edges lost in gpio-sim: one press and one release each (the backend
-    # reads the SW line when the debounce window ends).
-    hwsim_add_test(button_bounce button_bounce.sh)
-  endif()
+if(GPIOD_FOUND)
+  hwsim_add_test(input_gpio input_gpio.sh)
+endif()
+if(HIDAPI_FOUND)
+  hwsim_add_test(input_hid input_hid.sh)
+endif()
+if(GPIOD_FOUND)
+  # Bouncing clicks, with edges lost in gpio-sim: one press and one release each (the backend
+  # reads the SW line when the debounce window ends).
+  hwsim_add_test(button_bounce button_bounce.sh)
 endif()
 
 # The app: `panolight run` against the simulated encoder and knob.
@@ -139,11 +127,9 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   set(v2_env ${hwsim_env})
   list(FILTER v2_env EXCLUDE REGEX "^(HWSIM_INPUT_EVENTS|PANOLIGHT_BIN)=")
   list(APPEND v2_env HWSIM_INPUT_EVENTS=${v2_build}/${v2_events_rel} HWSIM_GPIOD_API=2)
-  if(TARGET panolight)
-    get_target_property(v2_pano_dir panolight BINARY_DIR)
-    file(RELATIVE_PATH v2_pano_rel ${CMAKE_BINARY_DIR} ${v2_pano_dir}/panolight)
-    list(APPEND v2_env PANOLIGHT_BIN=${v2_build}/${v2_pano_rel})
-  endif()
+  get_target_property(v2_pano_dir panolight BINARY_DIR)
+  file(RELATIVE_PATH v2_pano_rel ${CMAKE_BINARY_DIR} ${v2_pano_dir}/panolight)
+  list(APPEND v2_env PANOLIGHT_BIN=${v2_build}/${v2_pano_rel})
   function(hwsim_add_v2_test name script)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/v2.${name})
     add_test(NAME hwsim.v2.${name}
@@ -163,7 +149,7 @@ endif()
 # modules ~7 s more): the boot is a CTest fixture (hwsim.kms_<boot>.run, kms_host.sh --record) and
 # each scenario is its own test reading its verdict (kms_result.sh). Not RUN_SERIAL: no edge
 # timing here, two boots may share the two cores.
-if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen AND PANOLIGHT_HAVE_KMS)
+if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
   function(hwsim_add_kms_boot boot driver size tests)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/kms_${boot})
@@ -202,14 +188,14 @@ if(TARGET panolight AND TARGET hwsim_kms_probe AND TARGET hwsim_compare_screen A
 endif()
 
 # An out-of-source build folder under /tmp (issue: it used to fail every test with exit 127).
-if(TARGET hwsim_kms_probe)
+if(DRM_FOUND)
   add_test(NAME hwsim.out_of_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree.sh)
   set_tests_properties(hwsim.out_of_tree PROPERTIES LABELS hwsim TIMEOUT 180 ENVIRONMENT "${hwsim_env}")
 endif()
 
 # evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a
 # PowerMate, read by `panolight run --input evdev:name=...`.
-if(TARGET panolight AND EVDEV_FOUND)
+if(EVDEV_FOUND)
   add_executable(hwsim_uinput_knob hwsim_uinput_knob.cpp)
   target_compile_features(hwsim_uinput_knob PRIVATE cxx_std_20)
   target_link_libraries(hwsim_uinput_knob PRIVATE pl_warnings)

@@ -22,10 +22,8 @@ endif()
 
 # `run --input SPEC` with a bad item: exit 1 and exactly one error line, naming the item (the spec
 # string is read through the key tables of input/backend_keys.h, as the config's [input.*] are).
-if(TARGET panolight)
-  add_test(NAME input_spec.bad_item_cli
-           COMMAND sh -c "out=$(\"$0\" run --display headless --size 32x24 --frames 1 --input \"$1\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 1 && test \"$(echo \"$out\" | grep -c 'error:')\" -eq 1 && echo \"$out\" | grep -qxF \"$2\""
-                   $<TARGET_FILE:panolight> "gpio:chip=c,a=1,b=2,bias=strong"
-                   "panolight: error: input: gpio spec: key 'bias': 'strong' must be pull-up, pull-down, disable or as-is")
-  set_tests_properties(input_spec.bad_item_cli PROPERTIES LABELS unit)
-endif()
+add_test(NAME input_spec.bad_item_cli
+         COMMAND sh -c "out=$(\"$0\" run --display headless --size 32x24 --frames 1 --input \"$1\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 1 && test \"$(echo \"$out\" | grep -c 'error:')\" -eq 1 && echo \"$out\" | grep -qxF \"$2\""
+                 $<TARGET_FILE:panolight> "gpio:chip=c,a=1,b=2,bias=strong"
+                 "panolight: error: input: gpio spec: key 'bias': 'strong' must be pull-up, pull-down, disable or as-is")
+set_tests_properties(input_spec.bad_item_cli PROPERTIES LABELS unit)
