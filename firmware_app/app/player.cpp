@@ -28,11 +28,6 @@ namespace pl {
 
 namespace {
 
-bool same_health(const InputHealth& a, const InputHealth& b) {
-    return a.invalid_transitions == b.invalid_transitions && a.bounces_rejected == b.bounces_rejected &&
-           a.lost_events == b.lost_events && a.reconnects == b.reconnects && a.reports_rejected == b.reports_rejected;
-}
-
 void log_health(const char* name, const InputHealth& h) {
     PL_INFO("input %s health: invalid_transitions=%llu bounces_rejected=%llu lost_events=%llu "
             "reconnects=%llu reports_rejected=%llu",
@@ -390,7 +385,7 @@ void Player::trace_frame(const FrameFacts& f) {
         // Health counters are logged when they change, at most every 30 frames.
         for (size_t i = 0; i < inputs_.size(); ++i) {
             const InputHealth h = inputs_[i]->health();
-            if (!same_health(h, health_[i])) log_health(inputs_[i]->name(), h);
+            if (h != health_[i]) log_health(inputs_[i]->name(), h);
             health_[i] = h;
         }
         rss_kb_ = resident_kb();

@@ -28,6 +28,7 @@ struct InputHealth {
     uint64_t lost_events = 0;         // kernel queue overflows, gpio v2 seqno gaps, evdev SYN_DROPPED
     uint64_t reconnects = 0;          // times the device came back after being lost
     uint64_t reports_rejected = 0;    // HID reports / evdev frames that did not match the layout
+    bool operator==(const InputHealth&) const = default;
 };
 
 struct InputOptions {
