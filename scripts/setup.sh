@@ -24,7 +24,7 @@ done
 packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev ccache
   libegl-dev libgles-dev libgbm-dev libdrm-dev libegl-mesa0 libgl1-mesa-dri libgles2
-  libopenimageio-dev openimageio-tools libglm-dev libtomlplusplus-dev libcli11-dev
+  libopenimageio-dev openimageio-tools libpng-dev libjpeg62-turbo-dev libglm-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libgpiod-dev gpiod libhidapi-dev libevdev-dev libudev-dev libsystemd-dev libx11-dev
   xvfb xauth x11-apps imagemagick python3 python3-numpy python3-pil python3-matplotlib systemd dpkg-dev file

@@ -1,4 +1,5 @@
-# firmware_app/render: the GLES renderer (library pl_render). Image loading (OpenImageIO),
+# firmware_app/render: the GLES renderer (library pl_render). Image loading (libpng, libjpeg-turbo;
+# OpenImageIO in the plugin panolight-oiio, dlopen()ed for other formats),
 # panorama textures and tiles, the view pass, the light map pass, the bench blit.
 file(GLOB PL_SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
 set(PL_EMBEDDED_SHADERS ${CMAKE_BINARY_DIR}/generated/render/embedded_shaders.h)
@@ -19,9 +20,27 @@ target_include_directories(pl_oiio SYSTEM INTERFACE ${pl_oiio_includes})
 find_library(PL_OIIO_LIBRARY OpenImageIO REQUIRED)
 target_link_libraries(pl_oiio INTERFACE ${PL_OIIO_LIBRARY} ${pl_oiio_libs})
 
+# The OpenImageIO plugin: a MODULE beside the panolight executable in the build tree (found there
+# through /proc/self/exe), installed as lib/panolight/panolight-oiio.so (../lib/panolight from
+# bin/). Test executables elsewhere in the build find it by its build path, compiled in.
+add_library(panolight-oiio MODULE image_load_oiio.cpp)
+set_target_properties(panolight-oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/firmware_app
+                      CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(panolight-oiio PRIVATE pl_warnings pl_oiio)
+install(TARGETS panolight-oiio LIBRARY DESTINATION lib/panolight)
+set(PL_OIIO_PLUGIN_DEFS PANOLIGHT_OIIO_PLUGIN_NAME="panolight-oiio.so"
+    PANOLIGHT_OIIO_PLUGIN_BUILD_PATH="${CMAKE_BINARY_DIR}/firmware_app/panolight-oiio.so" CACHE INTERNAL "")
+
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+# The image decoders alone (also compiled into the fuzz build from these sources).
+set(PL_IMAGE_LOAD_SOURCES image_load.cpp image_png.cpp image_jpeg.cpp exr_header_check.cpp CACHE INTERNAL "")
+
 add_library(pl_render STATIC
   ${PL_EMBEDDED_SHADERS}
-  gl_program.cpp image_load.cpp exr_header_check.cpp texture_tiles.cpp camera.cpp view_pass.cpp view_mesh.cpp lightmap_pass.cpp
+  gl_program.cpp image_load.cpp image_png.cpp image_jpeg.cpp exr_header_check.cpp texture_tiles.cpp camera.cpp view_pass.cpp view_mesh.cpp lightmap_pass.cpp
   blit_pass.cpp renderer.cpp)
-target_link_libraries(pl_render PUBLIC pl_display pl_geometry glm::glm PRIVATE pl_warnings pl_base pl_oiio)
+target_link_libraries(pl_render PUBLIC pl_display pl_geometry glm::glm PRIVATE pl_warnings pl_base PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
+target_compile_definitions(pl_render PRIVATE ${PL_OIIO_PLUGIN_DEFS})
+add_dependencies(pl_render panolight-oiio) # every user of load_image may need it at run time
 target_include_directories(pl_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -1,29 +1,26 @@
-// image_load.cpp: OpenImageIO behind image_load.h. The pixel cap is checked from the header
-// so a file that declares 100000 x 100000 never allocates; every OIIO error becomes one line.
+// image_load.cpp: images in and PNGs out. PNG (8/16-bit, no alpha) and JPEG (gray, YCbCr) are
+// decoded here with libpng and libjpeg-turbo (image_png.cpp, image_jpeg.cpp); everything else goes
+// to OpenImageIO in the plugin panolight-oiio.so, dlopen()ed at the first image that needs it, so
+// that OpenImageIO's ~260 shared libraries are not loaded at every start. The pixel cap is checked
+// from the header, so a file that declares 100000 x 100000 never allocates; every error is one line.
 // PNGs are encoded in memory and written with checked stdio calls (a full disk is an error).
 #include "render/image_load.h"
+#include "image_codecs.h"
 #include "render/exr_header_check.h"
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
+#include <dlfcn.h>
+#include <filesystem>
+#include <mutex>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace pl {
 namespace {
-
-std::string one_line(std::string s) {
-    for (char& c : s)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s.empty() ? std::string("unknown error") : s;
-}
 
 unsigned char encode_srgb(double linear) {
     linear = std::clamp(linear, 0.0, 1.0);
@@ -31,33 +28,129 @@ unsigned char encode_srgb(double linear) {
     return static_cast<unsigned char>(std::lround(s * 255.0));
 }
 
-// libpng and libjpeg print their own complaints to stderr before OIIO turns them into an error
-// we report as one line; silence fd 2 while a file is decoded (loading happens at start-up,
-// before other threads log).
-class QuietStderr {
-public:
-    QuietStderr() {
-        std::fflush(stderr);
-        saved_ = dup(2);
-        const int null_fd = open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (null_fd >= 0) {
-            dup2(null_fd, 2);
-            close(null_fd);
-        }
+// Where the plugin may be, first found wins: $PANOLIGHT_OIIO_PLUGIN (the tests point it at a
+// missing file), beside the executable (the build tree), ../lib/panolight/ from the executable
+// (the install: /usr/bin/panolight -> /usr/lib/panolight/), then this build's own plugin.
+std::vector<std::string> plugin_candidates() {
+    std::vector<std::string> out;
+    if (const char* env = std::getenv("PANOLIGHT_OIIO_PLUGIN"); env && *env) {
+        out.emplace_back(env);
+        return out;
     }
-    ~QuietStderr() {
-        if (saved_ >= 0) {
-            std::fflush(stderr);
-            dup2(saved_, 2);
-            close(saved_);
-        }
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        out.push_back((exe.parent_path() / PANOLIGHT_OIIO_PLUGIN_NAME).string());
+        out.push_back((exe.parent_path().parent_path() / "lib/panolight" / PANOLIGHT_OIIO_PLUGIN_NAME).string());
     }
-    QuietStderr(const QuietStderr&) = delete;
-    QuietStderr& operator=(const QuietStderr&) = delete;
+    out.emplace_back(PANOLIGHT_OIIO_PLUGIN_BUILD_PATH);
+    return out;
+}
 
-private:
-    int saved_ = -1;
+struct Plugin {
+    pl_oiio_read_fn read = nullptr;
+    std::string error; // why it could not be loaded, one line
 };
+
+// Loaded once and kept (dlclose would unload OpenImageIO's threads' code under them).
+const Plugin& oiio_plugin() {
+    static Plugin plugin;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        std::string tried;
+        for (const std::string& candidate : plugin_candidates()) {
+            if (!tried.empty()) tried += ", ";
+            tried += candidate;
+            if (::access(candidate.c_str(), F_OK) != 0) continue;
+            void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+            if (!handle) {
+                const char* why = ::dlerror();
+                plugin.error = "cannot load the OpenImageIO plugin " + candidate + ": " + one_line(why ? why : "dlopen failed");
+                return;
+            }
+            plugin.read = reinterpret_cast<pl_oiio_read_fn>(::dlsym(handle, PL_OIIO_ENTRY));
+            if (!plugin.read) plugin.error = "the OpenImageIO plugin " + candidate + " has no " PL_OIIO_ENTRY;
+            return;
+        }
+        plugin.error = "the OpenImageIO plugin is missing (looked for " + tried + ")";
+    });
+    return plugin;
+}
+
+void* grow_for_plugin(void* ctx, size_t bytes) {
+    auto* v = static_cast<std::vector<unsigned char>*>(ctx);
+    try {
+        v->assign(bytes, 0);
+        return v->data();
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+}
+
+bool decode_with_oiio(const std::string& path, const ImageLoadOptions& options, RawImage* raw, std::string* error) {
+    const Plugin& plugin = oiio_plugin();
+    if (!plugin.read) {
+        *error = path + ": needs OpenImageIO to decode, but " + plugin.error;
+        return false;
+    }
+    pl_oiio_request r{};
+    r.path = path.c_str();
+    r.max_pixels = options.max_pixels;
+    r.max_side = options.max_side;
+    r.alloc_ctx = &raw->bytes;
+    r.alloc = grow_for_plugin;
+    if (!plugin.read(&r)) {
+        r.error[sizeof r.error - 1] = 0;
+        *error = one_line(r.error);
+        return false;
+    }
+    raw->width = r.width;
+    raw->height = r.height;
+    raw->channels = r.channels;
+    raw->kind = SampleKind(r.kind);
+    return true;
+}
+
+enum class Format { png, jpeg, other };
+
+Format sniff(const std::string& path) {
+    unsigned char magic[8] = {};
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return Format::other;
+    const size_t n = std::fread(magic, 1, sizeof magic, f);
+    std::fclose(f);
+    if (n >= 8 && std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0) return Format::png;
+    if (n >= 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff) return Format::jpeg;
+    return Format::other;
+}
+
+// To 8-bit RGBA as documented in image_load.h.
+void to_rgba(const RawImage& raw, double exposure, Image* out) {
+    const size_t pixels = size_t(raw.width) * size_t(raw.height);
+    const int channels = raw.channels;
+    out->width = raw.width;
+    out->height = raw.height;
+    out->rgba.assign(pixels * 4, 255);
+    const int colour = channels >= 3 ? 3 : 1;
+    for (size_t i = 0; i < pixels; ++i) {
+        unsigned char* o = &out->rgba[i * 4];
+        if (raw.kind == SampleKind::f32) {
+            const float* p = reinterpret_cast<const float*>(raw.bytes.data()) + i * size_t(channels);
+            const float rgb[3] = {p[0], p[colour == 3 ? 1 : 0], p[colour == 3 ? 2 : 0]};
+            tone_map_pixel(rgb, exposure, o);
+        } else if (raw.kind == SampleKind::u16) {
+            const uint16_t* p = reinterpret_cast<const uint16_t*>(raw.bytes.data()) + i * size_t(channels);
+            for (int k = 0; k < 3; ++k) {
+                const unsigned v = p[colour == 3 ? k : 0];
+                o[k] = static_cast<unsigned char>((v * 255u + 32767u) / 65535u);
+            }
+        } else {
+            const unsigned char* p = raw.bytes.data() + i * size_t(channels);
+            for (int k = 0; k < 3; ++k) o[k] = p[colour == 3 ? k : 0];
+        }
+    }
+}
 
 } // namespace
 
@@ -69,7 +162,8 @@ void tone_map_pixel(const float* rgb, double exposure, unsigned char* out) {
     for (int k = 0; k < 3; ++k) out[k] = encode_srgb(c[k] * scale);
 }
 
-bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error) {
+bool load_image_with(const std::string& path, const ImageLoadOptions& options, ImageDecoder decoder, Image* out,
+                     std::string* error) {
     struct stat st {};
     if (stat(path.c_str(), &st) != 0) {
         *error = path + ": no such file";
@@ -87,69 +181,21 @@ bool load_image(const std::string& path, const ImageLoadOptions& options, Image*
         *error = path + ": corrupt or truncated image: " + one_line(why); // names come from the file
         return false;
     }
-    QuietStderr quiet;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        *error = path + ": cannot read image: " + one_line(OIIO::geterror());
-        return false;
+    RawImage raw;
+    Decoded decoded = Decoded::use_oiio;
+    if (decoder == ImageDecoder::automatic) {
+        const Format format = sniff(path);
+        if (format == Format::png) decoded = decode_png(path, options.max_pixels, options.max_side, &raw, error);
+        if (format == Format::jpeg) decoded = decode_jpeg(path, options.max_pixels, options.max_side, &raw, error);
     }
-    const OIIO::ImageSpec spec = in->spec();
-    const int64_t pixels = int64_t(spec.width) * int64_t(spec.height);
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1) {
-        *error = path + ": unsupported image shape " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                 "x" + std::to_string(spec.nchannels);
-        return false;
-    }
-    if (spec.width > options.max_side || spec.height > options.max_side || pixels > options.max_pixels) {
-        *error = path + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                 ", over the limit of " + std::to_string(options.max_pixels) + " pixels and " +
-                 std::to_string(options.max_side) + " per side";
-        return false;
-    }
-    const int channels = spec.nchannels;
-    const bool is_float = spec.format.is_floating_point();
-    const bool is_16 = spec.format.basetype == OIIO::TypeDesc::UINT16 || spec.format.basetype == OIIO::TypeDesc::INT16 ||
-                       spec.format.basetype == OIIO::TypeDesc::UINT32 || spec.format.basetype == OIIO::TypeDesc::INT32;
-    const OIIO::TypeDesc read_as = is_float ? OIIO::TypeDesc::FLOAT : is_16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-    const size_t count = size_t(pixels) * size_t(channels);
-    std::vector<unsigned char> raw(count * read_as.size());
-    bool ok = false;
-    try {
-        ok = in->read_image(0, 0, 0, channels, read_as, raw.data());
-    } catch (const std::exception& e) {
-        *error = path + ": cannot read pixels: " + one_line(e.what());
-        return false;
-    }
-    // A truncated file can read "successfully" with the missing rows filled in; OIIO still
-    // records the error, so has_error() is checked as well as the return value.
-    if (!ok || in->has_error()) {
-        *error = path + ": corrupt or truncated image: " + one_line(in->geterror());
-        return false;
-    }
-    in->close();
-
-    out->width = spec.width;
-    out->height = spec.height;
-    out->rgba.assign(size_t(pixels) * 4, 255);
-    const int colour = channels >= 3 ? 3 : 1;
-    for (size_t i = 0; i < size_t(pixels); ++i) {
-        unsigned char* o = &out->rgba[i * 4];
-        if (is_float) {
-            const float* p = reinterpret_cast<const float*>(raw.data()) + i * size_t(channels);
-            const float rgb[3] = {p[0], p[colour == 3 ? 1 : 0], p[colour == 3 ? 2 : 0]};
-            tone_map_pixel(rgb, options.exposure, o);
-        } else if (is_16) {
-            const uint16_t* p = reinterpret_cast<const uint16_t*>(raw.data()) + i * size_t(channels);
-            for (int k = 0; k < 3; ++k) {
-                const unsigned v = p[colour == 3 ? k : 0];
-                o[k] = static_cast<unsigned char>((v * 255u + 32767u) / 65535u);
-            }
-        } else {
-            const unsigned char* p = raw.data() + i * size_t(channels);
-            for (int k = 0; k < 3; ++k) o[k] = p[colour == 3 ? k : 0];
-        }
-    }
+    if (decoded == Decoded::failed) return false;
+    if (decoded == Decoded::use_oiio && !decode_with_oiio(path, options, &raw, error)) return false;
+    to_rgba(raw, options.exposure, out);
     return true;
+}
+
+bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error) {
+    return load_image_with(path, options, ImageDecoder::automatic, out, error);
 }
 
 namespace {
@@ -172,22 +218,12 @@ bool write_and_close(FILE* f, const std::vector<unsigned char>& bytes, const std
 
 bool save_png(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
               std::string* error) {
-    // Encode into memory first: OpenImageIO's PNG writer does not check its write() calls, so a
-    // file written by it on a full disk is cut short and still reported as saved.
+    // Encode into memory first, then write with every call checked (a full disk is an error).
     std::vector<unsigned char> png;
-    OIIO::Filesystem::IOVecOutput memory(png);
-    auto o = OIIO::ImageOutput::create("png", &memory);
-    if (!o) {
-        *error = path + ": cannot write: " + one_line(OIIO::geterror());
+    if (std::string why; !encode_png(width, height, channels, pixels, &png, &why)) {
+        *error = path + ": " + why;
         return false;
     }
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!o->set_ioproxy(&memory) || !o->open(path, spec) || !o->write_image(OIIO::TypeDesc::UINT8, pixels) ||
-        !o->close()) {
-        *error = path + ": cannot encode PNG: " + one_line(o->geterror());
-        return false;
-    }
-    o.reset();
 
     // A device or a pipe (e.g. /dev/full, or a link to one) is written in place; a file goes
     // through a temporary file in the same folder and a rename, so a failed write never leaves

@@ -27,6 +27,7 @@ function(pl_expected_files prefix var)
   panolight_system_dirs("${prefix}")
   set(${var}
     ${pl_bin_dir}/panolight
+    ${prefix}/lib/panolight/panolight-oiio.so
     ${pl_config_dir}/panolight.toml
     ${pl_unit_dir}/panolight.service
     ${pl_udev_dir}/60-panolight.rules

@@ -57,10 +57,14 @@ endfunction()
 
 # The image wrapper alone (pl_render also holds the GL passes, which the fuzzer does not need).
 pl_fuzz_instrumented_copy(pl_base)
-add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/firmware_app/render/image_load.cpp
-            ${CMAKE_SOURCE_DIR}/firmware_app/render/exr_header_check.cpp)
+# libpng and libjpeg-turbo are linked in; other formats go through the (uninstrumented) OpenImageIO
+# plugin of this build, which fuzz_image depends on.
+list(TRANSFORM PL_IMAGE_LOAD_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/firmware_app/render/ OUTPUT_VARIABLE pl_image_srcs)
+add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${pl_image_srcs})
 target_compile_options(pl_image_load_fuzz PRIVATE ${PL_FUZZ_COMPILE_FLAGS})
-target_link_libraries(pl_image_load_fuzz PUBLIC pl_base_fuzz pl_oiio PRIVATE pl_warnings)
+target_compile_definitions(pl_image_load_fuzz PRIVATE ${PL_OIIO_PLUGIN_DEFS})
+target_include_directories(pl_image_load_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/firmware_app/render)
+target_link_libraries(pl_image_load_fuzz PUBLIC pl_base_fuzz PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS} PRIVATE pl_warnings)
 
 set(PL_FUZZ_TARGETS)
 function(pl_add_fuzzer name lib)
@@ -100,4 +104,5 @@ pl_add_fuzzer(fuzz_mock_script pl_input)
 pl_add_fuzzer(fuzz_hid pl_input)
 pl_add_fuzzer(fuzz_quadrature pl_input)
 pl_add_fuzzer(fuzz_image pl_image_load)
+add_dependencies(fuzz_image panolight-oiio)
 add_custom_target(fuzzers DEPENDS ${PL_FUZZ_TARGETS})

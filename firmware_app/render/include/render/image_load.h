@@ -1,6 +1,8 @@
-// image_load.h: panorama files in and PNG files out, through OpenImageIO (whose headers stay in
-// image_load.cpp). JPEG, PNG and other 8-bit files load as they are; 16-bit files are rounded to
-// 8 bits; float files (EXR, HDR) are tone-mapped: exposure, Reinhard on luminance, sRGB encode.
+// image_load.h: panorama files in and PNG files out. PNG and JPEG are read with libpng and
+// libjpeg-turbo, giving the same samples as OpenImageIO; other files (EXR, HDR, TIFF, PNG with
+// alpha, CMYK JPEG) through OpenImageIO in the plugin panolight-oiio.so, loaded at the first such
+// file. JPEG, PNG and other 8-bit files load as they are; 16-bit files are rounded to 8 bits;
+// float files (EXR, HDR) are tone-mapped: exposure, Reinhard on luminance, sRGB encode.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -22,6 +24,12 @@ struct ImageLoadOptions {
 
 // One-line errors that start with the file name. Never throws.
 bool load_image(const std::string& path, const ImageLoadOptions& options, Image* out, std::string* error);
+
+// automatic: as load_image. oiio: every file through the OpenImageIO plugin (for the test that
+// compares the two decoders).
+enum class ImageDecoder { automatic, oiio };
+bool load_image_with(const std::string& path, const ImageLoadOptions& options, ImageDecoder decoder, Image* out,
+                     std::string* error);
 
 // Writes 1 (gray), 3 or 4 channel 8-bit pixels, row 0 at the top. The PNG is encoded in memory
 // and written to a temporary file next to `path`, then renamed, so a full disk or a write error is

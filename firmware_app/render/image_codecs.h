@@ -1,0 +1,67 @@
+// image_codecs.h (private to image_load*.cpp): the decoded-but-not-converted image that each
+// decoder hands back, the limit check every decoder makes from the header, and the C ABI of the
+// OpenImageIO plugin (panolight-oiio.so), which is dlopen()ed only for files that need it so that
+// the player's start does not pay for OpenImageIO's ~260 shared libraries.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pl {
+
+enum class SampleKind { u8 = 0, u16 = 1, f32 = 2 };
+
+struct RawImage {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    SampleKind kind = SampleKind::u8;
+    std::vector<unsigned char> bytes; // width * height * channels samples, host byte order
+};
+
+// The same one-line text whichever decoder read the header.
+inline bool image_within_limits(const std::string& path, int64_t width, int64_t height, int64_t max_pixels,
+                                int max_side, std::string* error) {
+    if (width > max_side || height > max_side || width * height > max_pixels) {
+        *error = path + ": image is " + std::to_string(width) + "x" + std::to_string(height) + ", over the limit of " +
+                 std::to_string(max_pixels) + " pixels and " + std::to_string(max_side) + " per side";
+        return false;
+    }
+    return true;
+}
+
+inline std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s.empty() ? std::string("unknown error") : s;
+}
+
+// What a decoder says: done, failed (error set), or "not a kind I match OpenImageIO on" (the
+// caller then goes to the plugin).
+enum class Decoded { ok, failed, use_oiio };
+
+Decoded decode_png(const std::string& path, int64_t max_pixels, int max_side, RawImage* out, std::string* error);
+Decoded decode_jpeg(const std::string& path, int64_t max_pixels, int max_side, RawImage* out, std::string* error);
+bool encode_png(int width, int height, int channels, const unsigned char* pixels, std::vector<unsigned char>* png,
+                std::string* error);
+
+} // namespace pl
+
+// The plugin's one entry point. The plugin allocates nothing that outlives the call: pixel memory
+// comes from `alloc`, the error text is copied into `error`.
+extern "C" {
+struct pl_oiio_request {
+    const char* path;
+    int64_t max_pixels;
+    int max_side;
+    void* alloc_ctx;
+    void* (*alloc)(void* ctx, size_t bytes); // returns nullptr on failure
+    int width, height, channels;
+    int kind; // SampleKind
+    char error[1024]; // one line naming the file, when the call returns 0
+};
+typedef int (*pl_oiio_read_fn)(pl_oiio_request* request);
+}
+#define PL_OIIO_ENTRY "panolight_oiio_read_v1"
