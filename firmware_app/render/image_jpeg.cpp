@@ -78,11 +78,11 @@ bool run_jpeg_read(JpegReadJob* job, jpeg_decompress_struct* cinfo) {
     job->width = cinfo->image_width;
     job->height = cinfo->image_height;
     const J_COLOR_SPACE space = cinfo->jpeg_color_space;
-    if (space == JCS_CMYK || space == JCS_YCCK || (cinfo->num_components != 1 && cinfo->num_components != 3)) {
+    if (int64_t(job->width) > job->max_side || int64_t(job->height) > job->max_side ||
+        int64_t(job->width) * int64_t(job->height) > job->max_pixels) {
+        job->too_big = true; // before the plugin question: a huge file never loads OpenImageIO
+    } else if (space == JCS_CMYK || space == JCS_YCCK || (cinfo->num_components != 1 && cinfo->num_components != 3)) {
         job->needs_oiio = true;
-    } else if (int64_t(job->width) > job->max_side || int64_t(job->height) > job->max_side ||
-               int64_t(job->width) * int64_t(job->height) > job->max_pixels) {
-        job->too_big = true;
     } else {
         jpeg_start_decompress(cinfo);
         job->channels = cinfo->output_components;
@@ -125,11 +125,11 @@ Decoded decode_jpeg(const std::string& path, int64_t max_pixels, int max_side, R
                  one_line(job.message);
         return Decoded::failed;
     }
-    if (job.needs_oiio) return Decoded::use_oiio;
     if (job.too_big) {
         image_within_limits(path, job.width, job.height, max_pixels, max_side, error);
         return Decoded::failed;
     }
+    if (job.needs_oiio) return Decoded::use_oiio;
     if (job.no_memory) {
         *error = path + ": out of memory for the pixels of a " + std::to_string(job.width) + "x" +
                  std::to_string(job.height) + " image";

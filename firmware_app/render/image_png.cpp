@@ -71,11 +71,11 @@ bool run_png_read(PngReadJob* job) {
     int interlace = 0, colour = 0;
     png_get_IHDR(png, info, &job->width, &job->height, &job->bit_depth, &colour, &interlace, nullptr, nullptr);
     const bool alpha = (colour & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(png, info, PNG_INFO_tRNS) != 0;
-    if (alpha) {
+    if (int64_t(job->width) > job->max_side || int64_t(job->height) > job->max_side ||
+        int64_t(job->width) * int64_t(job->height) > job->max_pixels) {
+        job->too_big = true; // before the plugin question: a huge file never loads OpenImageIO
+    } else if (alpha) {
         job->needs_oiio = true;
-    } else if (int64_t(job->width) > job->max_side || int64_t(job->height) > job->max_side ||
-               int64_t(job->width) * int64_t(job->height) > job->max_pixels) {
-        job->too_big = true;
     } else {
         if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
         if (colour == PNG_COLOR_TYPE_GRAY && job->bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
@@ -174,11 +174,11 @@ Decoded decode_png(const std::string& path, int64_t max_pixels, int max_side, Ra
                  one_line(job.message);
         return Decoded::failed;
     }
-    if (job.needs_oiio) return Decoded::use_oiio;
     if (job.too_big) {
         image_within_limits(path, job.width, job.height, max_pixels, max_side, error);
         return Decoded::failed;
     }
+    if (job.needs_oiio) return Decoded::use_oiio;
     if (job.no_memory) {
         *error = path + ": out of memory for the pixels of a " + std::to_string(job.width) + "x" +
                  std::to_string(job.height) + " image";
