@@ -1,5 +1,5 @@
-// fuzz_image.cpp: libFuzzer target for the image loading wrapper (load_image, OpenImageIO
-// underneath). The bytes are written to a tmpfs file whose extension follows the magic number
+// fuzz_image.cpp: libFuzzer target for the image loading wrapper (load_image: libpng, libjpeg-turbo,
+// OpenImageIO in its plugin). The bytes are written to a tmpfs file whose extension follows the magic number
 // (PNG, JPEG, EXR; others .png), because OpenImageIO picks its reader by extension first.
 // Properties: never crashes; a rejection is one line starting with the file name; an accepted
 // image has width*height*4 bytes within the limits.
