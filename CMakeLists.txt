@@ -62,7 +62,9 @@ if(NOT CLI11_FOUND)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
-find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED) # only the plugin panolight-oiio and some tests link it
+find_package(PNG REQUIRED)  # PNG and JPEG are decoded directly (firmware_app/render/image_*.cpp)
+find_package(JPEG REQUIRED)
 # Debian's OpenImageIO config names /usr/include/opencv4 among its include folders although
 # libopenimageio-dev does not need OpenCV; CMake rejects a missing include folder. Drop it.
 get_target_property(pl_oiio_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)

@@ -31,8 +31,6 @@ install(TARGETS panolight-oiio LIBRARY DESTINATION lib/panolight)
 set(PL_OIIO_PLUGIN_DEFS PANOLIGHT_OIIO_PLUGIN_NAME="panolight-oiio.so"
     PANOLIGHT_OIIO_PLUGIN_BUILD_PATH="${CMAKE_BINARY_DIR}/firmware_app/panolight-oiio.so" CACHE INTERNAL "")
 
-find_package(PNG REQUIRED)
-find_package(JPEG REQUIRED)
 # The image decoders alone (also compiled into the fuzz build from these sources).
 set(PL_IMAGE_LOAD_SOURCES image_load.cpp image_png.cpp image_jpeg.cpp exr_header_check.cpp CACHE INTERNAL "")
 

@@ -31,7 +31,7 @@ inline bool image_within_limits(const std::string& path, int64_t width, int64_t 
     return true;
 }
 
-inline std::string one_line(std::string s) {
+inline std::string image_error_line(std::string s) {
     for (char& c : s)
         if (c == '\n' || c == '\r') c = ' ';
     while (!s.empty() && s.back() == ' ') s.pop_back();

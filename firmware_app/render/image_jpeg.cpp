@@ -122,7 +122,7 @@ Decoded decode_jpeg(const std::string& path, int64_t max_pixels, int max_side, R
     if (!ran) {
         out->bytes.clear();
         *error = path + (job.stage == JpegStage::header ? ": cannot read image: " : ": corrupt or truncated image: ") +
-                 one_line(job.message);
+                 image_error_line(job.message);
         return Decoded::failed;
     }
     if (job.too_big) {

@@ -7,6 +7,7 @@
 #include "render/image_load.h"
 #include "image_codecs.h"
 #include "render/exr_header_check.h"
+#include "base/log.h"
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -66,11 +67,12 @@ const Plugin& oiio_plugin() {
             void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
             if (!handle) {
                 const char* why = ::dlerror();
-                plugin.error = "cannot load the OpenImageIO plugin " + candidate + ": " + one_line(why ? why : "dlopen failed");
+                plugin.error = "cannot load the OpenImageIO plugin " + candidate + ": " + image_error_line(why ? why : "dlopen failed");
                 return;
             }
             plugin.read = reinterpret_cast<pl_oiio_read_fn>(::dlsym(handle, PL_OIIO_ENTRY));
             if (!plugin.read) plugin.error = "the OpenImageIO plugin " + candidate + " has no " PL_OIIO_ENTRY;
+            else PL_DEBUG("OpenImageIO plugin: %s", candidate.c_str());
             return;
         }
         plugin.error = "the OpenImageIO plugin is missing (looked for " + tried + ")";
@@ -102,7 +104,7 @@ bool decode_with_oiio(const std::string& path, const ImageLoadOptions& options, 
     r.alloc = grow_for_plugin;
     if (!plugin.read(&r)) {
         r.error[sizeof r.error - 1] = 0;
-        *error = one_line(r.error);
+        *error = image_error_line(r.error);
         return false;
     }
     raw->width = r.width;
@@ -178,7 +180,7 @@ bool load_image_with(const std::string& path, const ImageLoadOptions& options, I
         return false;
     }
     if (std::string why; !exr_headers_fit(path, int64_t(st.st_size), &why)) {
-        *error = path + ": corrupt or truncated image: " + one_line(why); // names come from the file
+        *error = path + ": corrupt or truncated image: " + image_error_line(why); // names come from the file
         return false;
     }
     RawImage raw;

@@ -50,7 +50,7 @@ int read_image(pl_oiio_request* r) {
     const std::string path = r->path;
     QuietStderr quiet;
     auto in = OIIO::ImageInput::open(path);
-    if (!in) return fail(r, path + ": cannot read image: " + pl::one_line(OIIO::geterror()));
+    if (!in) return fail(r, path + ": cannot read image: " + pl::image_error_line(OIIO::geterror()));
     const OIIO::ImageSpec spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1)
         return fail(r, path + ": unsupported image shape " + std::to_string(spec.width) + "x" +
@@ -68,11 +68,11 @@ int read_image(pl_oiio_request* r) {
     try {
         ok = in->read_image(0, 0, 0, spec.nchannels, read_as, pixels);
     } catch (const std::exception& e) {
-        return fail(r, path + ": cannot read pixels: " + pl::one_line(e.what()));
+        return fail(r, path + ": cannot read pixels: " + pl::image_error_line(e.what()));
     }
     // A truncated file can read "successfully" with the missing rows filled in; OIIO still
     // records the error, so has_error() is checked as well as the return value.
-    if (!ok || in->has_error()) return fail(r, path + ": corrupt or truncated image: " + pl::one_line(in->geterror()));
+    if (!ok || in->has_error()) return fail(r, path + ": corrupt or truncated image: " + pl::image_error_line(in->geterror()));
     in->close();
     r->width = spec.width;
     r->height = spec.height;
@@ -87,7 +87,7 @@ extern "C" __attribute__((visibility("default"))) int panolight_oiio_read_v1(pl_
     try {
         return read_image(r);
     } catch (const std::exception& e) {
-        return fail(r, std::string(r->path) + ": cannot read image: " + pl::one_line(e.what()));
+        return fail(r, std::string(r->path) + ": cannot read image: " + pl::image_error_line(e.what()));
     } catch (...) {
         return fail(r, std::string(r->path) + ": cannot read image: unknown error");
     }

@@ -171,7 +171,7 @@ Decoded decode_png(const std::string& path, int64_t max_pixels, int max_side, Ra
     if (!ran) {
         out->bytes.clear();
         *error = path + (job.stage == PngStage::header ? ": cannot read image: " : ": corrupt or truncated image: ") +
-                 one_line(job.message);
+                 image_error_line(job.message);
         return Decoded::failed;
     }
     if (job.too_big) {
@@ -206,7 +206,7 @@ bool encode_png(int width, int height, int channels, const unsigned char* pixels
     job.out = png;
     png->clear();
     if (!run_png_write(&job)) {
-        *error = std::string("cannot encode PNG: ") + one_line(job.message);
+        *error = std::string("cannot encode PNG: ") + image_error_line(job.message);
         return false;
     }
     return true;

@@ -5,7 +5,8 @@
 #  2. its files are exactly those of `cmake --install --prefix /usr` (the install manifest);
 #  3. each EXPECTED_FILE is there (the unit, rules and sysusers where Debian puts them);
 #  4. the unit runs /usr/bin/panolight with /etc/panolight/panolight.toml, which is a conffile;
-#  5. the packaged binary runs from the throwaway root and finds its bundled room beside itself.
+#  5. the packaged binary runs from the throwaway root and finds its bundled room beside itself;
+#  6. and its OpenImageIO plugin in ROOT/usr/lib/panolight/.
 set -u
 build=$1 work=$2
 shift 2
@@ -55,4 +56,18 @@ log="$work/run.log"
   --size 64x32 --clock fixed:30 --frames 2 >"$log" 2>&1 || { tail -n 20 "$log"; fail "the packaged panolight did not run"; }
 grep -qF "bundled scene: $root/usr/share/panolight/brick_room/scene.toml" "$log" ||
   { grep -i "scene" "$log" | head -n 5; fail "the packaged panolight did not use its own bundled room"; }
+# 6. The packaged binary finds the packaged OpenImageIO plugin (ROOT/usr/lib/panolight/) for a
+#    file that needs it (a PNG with alpha), not this build tree's.
+python3 - "$work/alpha.png" <<'PY'
+import struct, sys, zlib
+def chunk(kind, body):
+    return struct.pack('>I', len(body)) + kind + body + struct.pack('>I', zlib.crc32(kind + body) & 0xffffffff)
+rows = b'\0' + bytes([16, 128, 239, 200])  # one RGBA pixel, filter byte 0
+ihdr = struct.pack('>IIBBBBB', 1, 1, 8, 6, 0, 0, 0)
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + chunk(b'IDAT', zlib.compress(rows)) + chunk(b'IEND', b''))
+PY
+"$root/usr/bin/panolight" -v render --image "$work/alpha.png" --projection cylindrical --view 0,0,60 --size 16x16 \
+  --out "$work/alpha_out.png" >"$log" 2>&1 || { tail -n 20 "$log"; fail "the packaged panolight could not render a PNG with alpha"; }
+grep -qF "OpenImageIO plugin: $root/usr/lib/panolight/panolight-oiio.so" "$log" ||
+  { grep -i "plugin" "$log" | head -n 5; fail "the packaged panolight did not load its own OpenImageIO plugin"; }
 echo "ok: $(basename "$deb"): $(wc -l <"$work/deb.files") files under /usr and /etc, the same as cmake --install --prefix /usr"

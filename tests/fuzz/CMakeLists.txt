@@ -63,7 +63,8 @@ list(TRANSFORM PL_IMAGE_LOAD_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/firmware_app/re
 add_library(pl_image_load_fuzz STATIC EXCLUDE_FROM_ALL ${pl_image_srcs})
 target_compile_options(pl_image_load_fuzz PRIVATE ${PL_FUZZ_COMPILE_FLAGS})
 target_compile_definitions(pl_image_load_fuzz PRIVATE ${PL_OIIO_PLUGIN_DEFS})
-target_include_directories(pl_image_load_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/firmware_app/render)
+target_include_directories(pl_image_load_fuzz PUBLIC ${CMAKE_SOURCE_DIR}/firmware_app/render/include
+                           PRIVATE ${CMAKE_SOURCE_DIR}/firmware_app/render)
 target_link_libraries(pl_image_load_fuzz PUBLIC pl_base_fuzz PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS} PRIVATE pl_warnings)
 
 set(PL_FUZZ_TARGETS)
