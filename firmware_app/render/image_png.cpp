@@ -61,8 +61,8 @@ bool run_png_read(PngReadJob* job) {
     if (!info || setjmp(png_jmpbuf(png))) {
         if (job->rows) png_free(png, job->rows);
         job->rows = nullptr;
-        png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
         if (!info) std::snprintf(job->message, sizeof job->message, "cannot create a libpng reader");
+        png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); // (sets info to null)
         return false;
     }
     png_set_user_limits(png, 0x7fffffff, 0x7fffffff); // our own limits are checked below
@@ -135,8 +135,8 @@ bool run_png_write(PngWriteJob* job) {
     }
     png_infop info = png_create_info_struct(png);
     if (!info || setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, info ? &info : nullptr);
         if (!info) std::snprintf(job->message, sizeof job->message, "cannot create a libpng writer");
+        png_destroy_write_struct(&png, info ? &info : nullptr); // (sets info to null)
         return false;
     }
     png_set_write_fn(png, job, png_write_to_vector, png_flush_nothing);
