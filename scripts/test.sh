@@ -22,6 +22,30 @@ stage_done() { # NAME: records the seconds since the last stage ended
   echo "== $1: $((now - t_stage)) s"
   t_stage=$now
 }
+# run_tests PRESET DIR: ctest -j for one stage. Its per-test seconds go to DIR/ctest-times.xml
+# (JUnit) and the stage's slowest tests are printed after it. When PANOLIGHT_CTEST_COSTS names a
+# folder (.ci/run sets one beside the compiler cache), the previous run's CTest timings
+# (CTestCostData.txt) are put in the build tree first and saved after: ctest then starts the
+# longest tests first, so that -j is not left running one long test alone at the end.
+run_tests() {
+  local preset=$1 dir=$here/$2 costs=${PANOLIGHT_CTEST_COSTS:-} rc=0
+  if [ -n "$costs" ] && [ -f "$costs/$preset.txt" ]; then
+    mkdir -p "$dir/Testing/Temporary"
+    cp "$costs/$preset.txt" "$dir/Testing/Temporary/CTestCostData.txt"
+  fi
+  ctest --preset "$preset" -j"$jobs" --output-junit "$dir/ctest-times.xml" || rc=1
+  if [ -n "$costs" ] && [ -f "$dir/Testing/Temporary/CTestCostData.txt" ]; then
+    mkdir -p "$costs" && cp "$dir/Testing/Temporary/CTestCostData.txt" "$costs/$preset.txt"
+  fi
+  /usr/bin/python3 - "$preset" "$dir/ctest-times.xml" <<'PY' || true
+import sys, xml.etree.ElementTree as ET
+cases = [(float(c.get("time", 0)), c.get("name")) for c in ET.parse(sys.argv[2]).iter("testcase")]
+cases.sort(reverse=True)
+print("== %s tests: %d, %.0f s summed; slowest: %s" % (sys.argv[1], len(cases), sum(t for t, _ in cases),
+      ", ".join("%s %.0f s" % (n, t) for t, n in cases[:8])))
+PY
+  return $rc
+}
 ccache_line() { command -v ccache >/dev/null && ccache -s 2>/dev/null | grep -E '^ *(Hits|Misses):' | tr -s ' ' | tr '\n' ' '; }
 
 scripts/setup.sh --no-build
@@ -39,7 +63,8 @@ echo "== default build"
 cmake --preset default ${gpiod2_prefix:+-DPANOLIGHT_HWSIM_GPIOD2_PREFIX=$gpiod2_prefix}
 cmake --build --preset default -j"$jobs"
 stage_done "default build"
-ctest --preset default -j"$jobs" || status=1
+echo "== ccache so far: $(ccache_line)"
+run_tests default build || status=1
 stage_done "default tests"
 
 if [ "$quick" = 0 ]; then
@@ -47,19 +72,22 @@ if [ "$quick" = 0 ]; then
   cmake --preset asan
   cmake --build --preset asan -j"$jobs"
   stage_done "asan build"
-  ctest --preset asan -j"$jobs" || status=1
+  echo "== ccache so far: $(ccache_line)"
+  run_tests asan build-asan || status=1
   stage_done "asan tests"
   echo "== tsan build"
   cmake --preset tsan
   cmake --build --preset tsan -j"$jobs"
   stage_done "tsan build"
-  ctest --preset tsan -j"$jobs" || status=1
+  echo "== ccache so far: $(ccache_line)"
+  run_tests tsan build-tsan || status=1
   stage_done "tsan tests"
   echo "== fuzz build"
   cmake --preset fuzz
   cmake --build --preset fuzz -j"$jobs" --target fuzzers
   stage_done "fuzz build"
-  ctest --preset fuzz -j"$jobs" || status=1
+  echo "== ccache so far: $(ccache_line)"
+  run_tests fuzz build-fuzz || status=1
   stage_done "fuzz tests"
 fi
 echo "== times (total $(( $(date +%s) - t0 )) s): ${times[*]/%/;}"

@@ -26,6 +26,14 @@ set_tests_properties(sim_log_level PROPERTIES LABELS sim TIMEOUT 120)
 # of the traced view) in >= 90% of its seconds, a knob sweep (a detent every 0.25 s) in >= 80%;
 # on the bundled rooms and on generated rooms with a window in each wall or the ceiling, both
 # projections. 320x180 keeps each run to a minute or two of CPU (label `showcase`).
+# Under a sanitizer (presets asan and tsan) the core room's demo and sweep run 20 s, not 60: every
+# frame runs the same follower, demo sun, light map and capture code, and the second and third
+# minute ran no new code under ASan or TSan, at 2 x 150 s of each of those stages. The 60 s runs
+# and their targets are the default stage's (docs/ci.md).
+set(pl_showcase_seconds)
+if(PANOLIGHT_SANITIZE OR PANOLIGHT_TSAN)
+  set(pl_showcase_seconds --seconds 20)
+endif()
 set(PL_SHOWCASE_ROOMS bundled_cyl bundled_equirect)
 foreach(w north east south west ceiling)
   list(APPEND PL_SHOWCASE_ROOMS ${w}_cyl ${w}_equirect)
@@ -34,14 +42,15 @@ foreach(room ${PL_SHOWCASE_ROOMS})
   foreach(mode demo sweep)
     add_test(NAME showcase_${mode}_${room}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_showcase.py $<TARGET_FILE:panolight> ${room} ${mode}
-              ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180)
+              ${CMAKE_CURRENT_BINARY_DIR}/showcase --size 320x180 ${pl_showcase_seconds})
     # The sanitizer stages run one room (label showcase-core): the follower and the survey are
     # the same code in every room, and the other 25 would cost the sanitizer stages ~30 min.
     set(labels "sim;showcase")
     if(room STREQUAL "bundled_cyl")
       set(labels "sim;showcase-core")
     endif()
-    set_tests_properties(showcase_${mode}_${room} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+    # COST: the longest tests of the default stage start first on a clone with no CTest timings.
+    set_tests_properties(showcase_${mode}_${room} PROPERTIES LABELS "${labels}" TIMEOUT 900 COST 30)
   endforeach()
 endforeach()
 # A visitor's first detent takes over the demo without a jump of the view (20 s, trace only).

@@ -6,4 +6,4 @@
 add_test(NAME truth_reproduces
   COMMAND sh ${CMAKE_SOURCE_DIR}/scripts/make_truth.sh --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/rendered
           --check ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(truth_reproduces PROPERTIES LABELS "truth;long" PROCESSORS 2 TIMEOUT 400)
+set_tests_properties(truth_reproduces PROPERTIES LABELS "truth;long" PROCESSORS 2 TIMEOUT 400 COST 60)
