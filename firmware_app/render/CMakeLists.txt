@@ -39,6 +39,8 @@ add_library(pl_render STATIC
   gl_program.cpp image_load.cpp image_png.cpp image_jpeg.cpp exr_header_check.cpp texture_tiles.cpp camera.cpp view_pass.cpp view_mesh.cpp lightmap_pass.cpp
   blit_pass.cpp renderer.cpp)
 target_link_libraries(pl_render PUBLIC pl_display pl_geometry glm::glm PRIVATE pl_warnings pl_base PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS})
-target_compile_definitions(pl_render PRIVATE ${PL_OIIO_PLUGIN_DEFS})
+# On the one file that uses them: a build path on every compile line would make each clone in a
+# new folder miss the compiler cache for all of pl_render (docs/ci.md).
+set_source_files_properties(image_load.cpp PROPERTIES COMPILE_DEFINITIONS "${PL_OIIO_PLUGIN_DEFS}")
 add_dependencies(pl_render panolight-oiio) # every user of load_image may need it at run time
 target_include_directories(pl_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_BINARY_DIR}/generated)

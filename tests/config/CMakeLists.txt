@@ -1,9 +1,6 @@
 # tests/config: the config loader (every key type, line numbers, ranges) and `panolight check-config`.
 add_executable(test_config test_config.cpp test_input_keys.cpp)
-target_link_libraries(test_config PRIVATE pl_config pl_input pl_warnings GTest::gtest_main)
-target_compile_definitions(test_config PRIVATE
-  PANOLIGHT_DEFAULT_CONFIG="${CMAKE_SOURCE_DIR}/content/panolight.toml"
-  PANOLIGHT_CONFIG_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_config PRIVATE pl_test_paths pl_config pl_input pl_warnings GTest::gtest_main)
 gtest_discover_tests(test_config PROPERTIES LABELS unit)
 
 # The command itself: exit 0 and "FILE: ok" for the default config, exit 1 and FILE:LINE lines

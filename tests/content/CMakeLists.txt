@@ -3,8 +3,7 @@
 # its sun mask still matches the analytic one (content_generator_tiny).
 
 add_executable(content_tests test_brick_room.cpp)
-target_compile_definitions(content_tests PRIVATE PANOLIGHT_CONTENT_DIR="${PANOLIGHT_CONTENT_DIR}")
-target_link_libraries(content_tests PRIVATE tomlplusplus::tomlplusplus OpenImageIO::OpenImageIO
+target_link_libraries(content_tests PRIVATE pl_test_paths tomlplusplus::tomlplusplus OpenImageIO::OpenImageIO
   glm::glm GTest::gtest_main pl_warnings)
 gtest_discover_tests(content_tests PROPERTIES LABELS content DISCOVERY_TIMEOUT 60)
 

@@ -1,9 +1,7 @@
 # tests/control: NOAA solar position against published values; the controller and demo mode on
 # a fixed clock.
 add_executable(test_control test_solar.cpp test_controller.cpp test_demo.cpp test_showcase.cpp)
-target_link_libraries(test_control PRIVATE pl_control pl_warnings GTest::gtest_main)
-target_compile_definitions(test_control PRIVATE
-  PANOLIGHT_BUNDLED_SCENE="${CMAKE_SOURCE_DIR}/content/brick_room/scene.toml")
+target_link_libraries(test_control PRIVATE pl_test_paths pl_control pl_warnings GTest::gtest_main)
 gtest_discover_tests(test_control PROPERTIES LABELS unit)
 
 # Benchmark: per-frame controller cost (not a test; one quick smoke run is labelled bench-quick).

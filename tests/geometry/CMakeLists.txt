@@ -3,8 +3,7 @@
 
 # Mask comparison and the truth folder's location (no image I/O: the plain unit tests start fast).
 add_library(pl_geometry_testutil STATIC truth.cpp)
-target_compile_definitions(pl_geometry_testutil PUBLIC PANOLIGHT_TRUTH_DIR="${PANOLIGHT_TRUTH_DIR}")
-target_link_libraries(pl_geometry_testutil PUBLIC pl_geometry PRIVATE pl_warnings)
+target_link_libraries(pl_geometry_testutil PUBLIC pl_geometry PRIVATE pl_test_paths pl_warnings)
 
 add_executable(geometry_tests test_projection.cpp test_scene.cpp test_oracle.cpp test_quads_random.cpp
                test_stability.cpp test_fit.cpp test_yaw.cpp test_overlay.cpp)

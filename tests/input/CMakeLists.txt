@@ -9,8 +9,7 @@ add_executable(test_input
   test_reopener.cpp
   test_devices.cpp
   test_backend_keys.cpp)
-target_link_libraries(test_input PRIVATE pl_input pl_display pl_warnings GTest::gtest_main)
-target_compile_definitions(test_input PRIVATE PANOLIGHT_DOCS_DIR="${CMAKE_SOURCE_DIR}/docs")
+target_link_libraries(test_input PRIVATE pl_test_paths pl_input pl_display pl_warnings GTest::gtest_main)
 gtest_discover_tests(test_input TEST_PREFIX "input." PROPERTIES LABELS unit)
 
 if(PANOLIGHT_BENCH)
