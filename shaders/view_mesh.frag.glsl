@@ -1,8 +1,8 @@
 // view_mesh.frag.glsl: the view mesh's pixels (render/view_mesh.h): one texture fetch, its row
-// corrected by two multiply-adds, and on the pieces inside the light map's lit rectangle only,
-// the light map composited over the photo.
-PL_VARYING vec4 v_tc;
-PL_VARYING vec4 v_p;
+// corrected by a few multiply-adds (no square root), and on the pieces inside the light map's lit
+// rectangle only, the light map composited over the photo.
+PL_VARYING vec4 v_tc;  // tx, ty, s, ks
+PL_VARYING vec2 v_row; // p, kq
 uniform sampler2D u_photo;
 #ifdef PL_LIGHT
 PL_VARYING vec4 v_ltc;
@@ -11,14 +11,14 @@ uniform float u_light_gain;
 uniform vec3 u_light_colour;  // alpha-blend mode: the colour blended in
 #endif
 void main() {
-    // (y^2 - its linear interpolation): the parabola between rows; 1/rho - 1: the chord's sag.
-    vec2 k = vec2(v_p.y * v_p.y - v_p.w, inversesqrt(dot(v_p.xz, v_p.xz)) - 1.0);
+    // s (1 - s): the chord's sag, 0 at the cell's columns; p (1 - p): the parabola between rows.
+    vec2 k = vec2(v_tc.z - v_tc.z * v_tc.z, v_row.x - v_row.x * v_row.x);
 #if defined(PL_PROBE_NO_CORRECTION)
     vec4 colour = PL_TEX(u_photo, v_tc.xy); // bench render's probe: rows off by the sag
 #elif defined(PL_PROBE_NO_TEXTURE)
-    vec4 colour = vec4(fract(v_tc.x), v_tc.y + dot(v_tc.zw, k), 0.5, 1.0); // probe: no fetch
+    vec4 colour = vec4(fract(v_tc.x), v_tc.y + v_tc.w * k.x + v_row.y * k.y, 0.5, 1.0); // probe: no fetch
 #else
-    vec4 colour = PL_TEX(u_photo, vec2(v_tc.x, v_tc.y + dot(v_tc.zw, k)));
+    vec4 colour = PL_TEX(u_photo, vec2(v_tc.x, v_tc.y + v_tc.w * k.x + v_row.y * k.y));
 #endif
 #ifdef PL_LIGHT
     // The light map is grey (one channel where the GPU renders to R8).

@@ -4,16 +4,17 @@
 // of the cylinder is the panorama's own mapping up to the chord's third-order azimuth error; the
 // height's two small terms are corrected per pixel (view_mesh.frag.glsl).
 PL_ATTRIBUTE vec3 a_pos; // x: panorama u (unwrapped), y: height, z: radius (0 at a cap's centre)
-PL_ATTRIBUTE vec4 a_tc;  // photo texture coordinates, and t's corrections (MeshVertex)
-PL_ATTRIBUTE vec4 a_ltc; // light-map texture coordinates, and t's corrections
+PL_ATTRIBUTE vec4 a_tc;  // photo texture coordinates, chord parameter s, sag coefficient (MeshVertex)
+PL_ATTRIBUTE vec4 a_ltc; // light-map texture coordinates and its sag and row coefficients
+PL_ATTRIBUTE vec2 a_row; // row-band parameter p, the photo's row coefficient
 uniform vec3 u_forward;  // unit view direction
 uniform vec3 u_clip_x;   // right / |right|^2: clip x = dot(P, u_clip_x), w = dot(P, u_forward)
 uniform vec3 u_clip_y;   // up / |up|^2
 #ifdef PL_EXACT
 PL_VARYING vec3 v_ray;
 #else
-PL_VARYING vec4 v_tc;    // tx, ty, tq, tr
-PL_VARYING vec4 v_p;     // the point on the facet, and its y^2 interpolated linearly
+PL_VARYING vec4 v_tc;    // tx, ty, s, ks
+PL_VARYING vec2 v_row;   // p, kq
 #ifdef PL_LIGHT
 PL_VARYING vec4 v_ltc;
 #endif
@@ -27,7 +28,7 @@ void main() {
     v_ray = p;
 #else
     v_tc = a_tc;
-    v_p = vec4(p, p.y * p.y);
+    v_row = a_row;
 #ifdef PL_LIGHT
     v_ltc = a_ltc;
 #endif

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 
 #include "app/install_paths.h"
@@ -36,8 +37,34 @@ void log_health(const char* name, const InputHealth& h) {
             static_cast<unsigned long long>(h.reconnects), static_cast<unsigned long long>(h.reports_rejected));
 }
 
-// Taken during static initialisation, just after exec: "time to first frame" counts from here.
-const int64_t g_process_start_ns = monotonic_now_ns();
+// When the process started, on the monotonic clock: "time to first frame" counts from here, as
+// a launcher's stopwatch does (the dynamic loader and the libraries' constructors included). The
+// kernel's start time (/proc/self/stat field 22, in clock ticks on CLOCK_BOOTTIME) is taken at
+// fork, just before exec, and is truncated to a tick (10 ms at USER_HZ 100): the figure can be up
+// to a tick long. Without /proc, static initialisation's time (after the loader) is used.
+int64_t process_start_monotonic_ns() {
+    const int64_t now_mono = monotonic_now_ns();
+    FILE* f = fopen("/proc/self/stat", "r");
+    if (!f) return now_mono;
+    char buf[1024];
+    const size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = 0;
+    const char* p = strrchr(buf, ')'); // the command name may hold spaces and parentheses
+    unsigned long long start_ticks = 0;
+    // After ") " come fields 3 (state) .. 22 (starttime): skip 19 of them.
+    if (!p || sscanf(p + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %*u %*u %*d %*d %*d %*d %*d %*d %llu",
+                     &start_ticks) != 1)
+        return now_mono;
+    const long hz = sysconf(_SC_CLK_TCK);
+    timespec boot{};
+    if (hz <= 0 || clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return now_mono;
+    const int64_t boot_ns = int64_t(boot.tv_sec) * 1000000000 + boot.tv_nsec;
+    const int64_t start_boot_ns = int64_t(start_ticks) * (1000000000 / hz);
+    const int64_t age_ns = boot_ns - start_boot_ns;
+    return age_ns >= 0 && age_ns < int64_t(60) * 1000000000 ? now_mono - age_ns : now_mono;
+}
+const int64_t g_process_start_ns = process_start_monotonic_ns();
 
 int64_t resident_kb() {
     FILE* f = fopen("/proc/self/statm", "r");

@@ -251,16 +251,52 @@ std::vector<Span> row_spans(const PanoramaTexture& pano, const PanoramaFrame& fr
     return spans;
 }
 
-// Vertices and indices of the grid cells between column span `cs` and row span `rs`, in bands
-// of at most 65536 vertices (16-bit indices, GLES 2).
+// One vertex of a cell: at column line c and row line r, with the cell's chord and row-band
+// parameters s and p (0 or 1) and its coefficients (MeshVertex).
+MeshVertex cell_vertex(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
+                       const TextureTile& tile, const Span& cs, bool lit, double u, double y, double v, float s,
+                       float p, double chord2, double dy) {
+    double d1 = 0, d2 = 0;
+    v_derivatives(frame, y, &d1, &d2);
+    MeshVertex mv{};
+    mv.u = float(u);
+    mv.y = float(y);
+    mv.r = 1.f;
+    mv.s = s;
+    mv.p = p;
+    const double ts = pano.border == 0 ? 1.0 : double(pano.height) / tile.tex_height;
+    if (pano.border == 0) {
+        mv.tx = float(u - cs.wrap);
+        mv.ty = float(v);
+    } else {
+        mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
+        mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
+    }
+    // The sag's c / 2, raised by its mean higher-order part (1 / rho - 1 = q / 2 (1 + 3 q / 4 ...),
+    // q = c s (1 - s) <= c / 4): what is left is under 3 c^2 |v' y| / 256 (1e-3 texel on the bundled room at 64 columns).
+    const double sag = 0.5 * chord2 * (1.0 + 3.0 * chord2 / 32.0);
+    mv.ks = float(ts * d1 * y * sag);
+    mv.kq = float(-ts * d2 / 2 * dy * dy);
+    if (lit) {
+        const double ls = double(light->height) / light->tex_height;
+        mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
+        mv.ly = float((v * light->height - light->y0) / light->tex_height);
+        mv.lks = float(ls * d1 * y * sag);
+        mv.lkq = float(-ls * d2 / 2 * dy * dy);
+    }
+    return mv;
+}
+
+// Vertices and indices of the grid cells between column span `cs` and row span `rs`, four
+// vertices a cell, in bands of at most 65536 vertices (16-bit indices, GLES 2).
 void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
                  const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
                  const Span& cs, const Span& rs, ViewMesh* out) {
     ViewMesh& mesh = *out;
     const int tile_index = rs.tile * pano.columns + cs.tile;
     const TextureTile& tile = pano.tiles[size_t(tile_index)];
-    const int nc = cs.last - cs.first + 1;
-    const int band = std::max(1, 65535 / nc - 1);
+    const int cells = cs.last - cs.first;
+    const int band = std::max(1, 65535 / (4 * std::max(1, cells)));
     for (int r0 = rs.first; r0 < rs.last; r0 += band) {
         const int r1 = std::min(rs.last, r0 + band);
         MeshPiece piece;
@@ -269,42 +305,24 @@ void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const 
         piece.minifies = rs.minifies;
         piece.first_vertex = int(mesh.vertices.size());
         piece.first_index = int(mesh.indices.size());
-        for (int r = r0; r <= r1; ++r)
-            for (int c = cs.first; c <= cs.last; ++c) {
-                const double u = us[size_t(c)], v = vs[size_t(r)], y = ys[size_t(r)];
-                double d1 = 0, d2 = 0;
-                v_derivatives(frame, y, &d1, &d2);
-                MeshVertex mv{};
-                mv.u = float(u);
-                mv.y = float(y);
-                mv.r = 1.f;
-                const double ts = pano.border == 0 ? 1.0 : double(pano.height) / tile.tex_height;
-                if (pano.border == 0) {
-                    mv.tx = float(u - cs.wrap);
-                    mv.ty = float(v);
-                } else {
-                    mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
-                    mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
+        for (int r = r0; r < r1; ++r) {
+            const double dy = ys[size_t(r + 1)] - ys[size_t(r)];
+            for (int c = cs.first; c < cs.last; ++c) {
+                const double dphi = 2 * kPi * (us[size_t(c + 1)] - us[size_t(c)]);
+                const double chord2 = 2.0 - 2.0 * std::cos(dphi);
+                const auto a = static_cast<unsigned short>(mesh.vertices.size() - size_t(piece.first_vertex));
+                for (int k = 0; k < 4; ++k) {
+                    const int dc = k & 1, dr = k >> 1;
+                    mesh.vertices.push_back(cell_vertex(pano, frame, light, tile, cs, piece.lit, us[size_t(c + dc)],
+                                                        ys[size_t(r + dr)], vs[size_t(r + dr)], float(dc), float(dr),
+                                                        chord2, dy));
                 }
-                mv.tq = float(ts * d2 / 2);
-                mv.tr = float(ts * d1 * y);
-                if (piece.lit) {
-                    const double ls = double(light->height) / light->tex_height;
-                    mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
-                    mv.ly = float((v * light->height - light->y0) / light->tex_height);
-                    mv.lq = float(ls * d2 / 2);
-                    mv.lr = float(ls * d1 * y);
-                }
-                mesh.vertices.push_back(mv);
-            }
-        for (int r = 0; r < r1 - r0; ++r)
-            for (int c = 0; c + 1 < nc; ++c) {
-                const auto a = static_cast<unsigned short>(r * nc + c);
-                const auto b = static_cast<unsigned short>(a + nc);
+                const auto b = static_cast<unsigned short>(a + 2);
                 mesh.indices.insert(mesh.indices.end(),
                                     {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
                                      static_cast<unsigned short>(b + 1), b});
             }
+        }
         piece.index_count = int(mesh.indices.size()) - piece.first_index;
         mesh.pieces.push_back(piece);
     }
@@ -375,9 +393,9 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
         if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;
         const float y = float(side == 0 ? range.y1 : range.y0);
         for (size_t c = 0; c + 1 < us.size(); ++c) {
-            mesh.cap_vertices.push_back(MeshVertex{float(us[c]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0});
-            mesh.cap_vertices.push_back(MeshVertex{float(us[c + 1]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0});
-            mesh.cap_vertices.push_back(MeshVertex{float(0.5 * (us[c] + us[c + 1])), y, 0.f, 0, 0, 0, 0, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(us[c + 1]), y, 1.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+            mesh.cap_vertices.push_back(MeshVertex{float(0.5 * (us[c] + us[c + 1])), y, 0.f, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
         }
     }
     return mesh;

@@ -28,14 +28,19 @@ struct LightLayer;
 inline constexpr double kMeshMaxErrorTexels = 1.0 / 64.0;
 inline constexpr double kCapElevationDeg = 80.0;
 
-// Texture t at a pixel = interpolated ty + tq (y^2 - interpolated y^2) + tr (1 / rho - 1), rho the
-// interpolated point's distance from the axis (view_mesh.frag.glsl): the first term undoes the
-// curvature of v(y) between rows (v'' / 2, exact for a parabola), the second the chord's inward
-// sag (v'(y) y, the height seen through the facet is y / rho). Both are zero on a vertex.
+// Texture t at a pixel = interpolated ty + ks s (1 - s) + kq p (1 - p) (view_mesh.frag.glsl): two
+// multiply-adds on one vec4 and one vec2 varying, no square root. s runs 0..1 across the cell's
+// chord and p 0..1 across its row band (every cell has its own four vertices, so both restart at
+// each cell; positions are the same bit for bit, so no crack). ks undoes the chord's inward sag:
+// the height seen through a facet is y / rho, and 1 / rho - 1 = c s (1 - s) / 2 up to a relative
+// 3 c / 16 (c = |chord|^2 = 2 - 2 cos dphi: 0.0096 at 64 columns a turn), so ks = v'(y) y c / 2.
+// kq undoes the curvature of v(y) between rows: y^2 minus its linear interpolation is
+// -dy^2 p (1 - p), so kq = -v''(y) dy^2 / 2 (0 for a cylindrical panorama). Both are zero on a vertex.
 struct MeshVertex {
     float u, y, r;          // position: azimuth as panorama u (unwrapped), height and radius on the cylinder
-    float tx, ty, tq, tr;   // photo texture coordinates in this piece's tile, and t's corrections
-    float lx, ly, lq, lr;   // light-map texture coordinates and corrections (0 off the lit pieces)
+    float tx, ty, s, ks;    // photo texture coordinates in this piece's tile, chord parameter, sag coefficient
+    float lx, ly, lks, lkq; // light-map texture coordinates and coefficients (0 off the lit pieces)
+    float p, kq;            // row-band parameter and the photo's row coefficient
 };
 
 struct MeshPiece {
