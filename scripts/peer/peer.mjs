@@ -362,7 +362,7 @@ async function measurePanolight(args, runIndex, plain, size) {
     fs.closeSync(log);
   }
   const m = /first frame presented ([0-9.]+) ms after/.exec(fs.readFileSync(path.join(args.out, `panolight-${tag}.log`), 'utf8'));
-  if (m) result.first_present_logged_s = Number(m[1]) / 1000; // from the display's opening, not the exec
+  if (m) result.first_present_logged_s = Number(m[1]) / 1000; // the player's own figure: from the kernel's process start (fork/exec)
   if (runIndex === 0) {
     result.gl = { renderer: panolightGlRenderer(bin, common) };
     checkLlvmpipe(`panolight ${plain ? 'plain' : 'demo'} ${sizeTag(size)}`, result.gl.renderer);
@@ -532,13 +532,17 @@ async function main() {
   let error = '';
   try {
     // Every side at both sizes in each run, one after another, so the load is alike for all.
+    // The two panolight modes swap places on odd runs, so that neither is always the one that
+    // starts while the last Chromium is still winding down (it measured demo's first frame 0.2 s
+    // later than plain's for the same CPU seconds), and each side after a browser waits 3 s.
     for (let i = 0; i < args.runs; i++) {
+      const order = i % 2 === 0 ? SIDES : ['pannellum', 'marzipano', 'panolight_plain', 'panolight_demo'];
       for (const size of SIZES) {
-        for (const side of SIDES) {
+        for (const side of order) {
           console.log(`peer: run ${i + 1}/${args.runs}: ${sizeTag(size)} ${SIDE_LABELS[side]} (load ${os.loadavg()[0].toFixed(1)}) ...`);
           if (side in BROWSER_VIEWERS) results.push(await measureBrowser(args, port, i, side, size));
           else results.push(await measurePanolight(args, i, side === 'panolight_plain', size));
-          await sleep(1000);
+          await sleep(side in BROWSER_VIEWERS ? 3000 : 1000);
         }
       }
     }
