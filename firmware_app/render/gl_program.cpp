@@ -99,6 +99,8 @@ GlCaps query_gl_caps() {
         (caps.gles_major >= 3 || has_gl_extension("GL_OES_standard_derivatives")) && !disabled("derivatives");
     if (const char* en = std::getenv("PANOLIGHT_GL_ENABLE"); en && std::string(en).find("implicit-mipmaps") != std::string::npos)
         caps.implicit_mipmaps = caps.derivatives && !caps.explicit_gradients;
+    if (const char* en = std::getenv("PANOLIGHT_GL_ENABLE"); en && std::string(en).find("mip-nearest") != std::string::npos)
+        caps.mip_nearest = true;
     PL_DEBUG("GL caps: %s (%s), max texture %d, npot %d, explicit gradients %d, derivatives %d", caps.version.c_str(),
              caps.renderer.c_str(), caps.max_texture_size, int(caps.npot_full), int(caps.explicit_gradients),
              int(caps.derivatives));

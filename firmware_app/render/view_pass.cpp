@@ -103,7 +103,8 @@ void ViewPass::set_min_filter(const PanoramaTexture& pano, bool trilinear) {
         auto it = trilinear_now_.find(tile.texture);
         if (it != trilinear_now_.end() && it->second == trilinear) continue;
         glBindTexture(GL_TEXTURE_2D, tile.texture);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        const GLint mip = caps_.mip_nearest ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_LINEAR;
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, trilinear ? mip : GL_LINEAR);
         trilinear_now_[tile.texture] = trilinear;
     }
 }

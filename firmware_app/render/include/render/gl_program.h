@@ -19,6 +19,12 @@ struct GlCaps {
     // PL_IMPLICIT_SEAM). Off unless $PANOLIGHT_GL_ENABLE=implicit-mipmaps: on llvmpipe its
     // magnified samples are 6/255 off the reference where the gradient path is 1/255.
     bool implicit_mipmaps = false;
+    // The view's minifying pieces (and caps) sampled GL_LINEAR_MIPMAP_NEAREST (one bilinear fetch
+    // from the nearest level) instead of trilinear. Off unless $PANOLIGHT_GL_ENABLE=mip-nearest: on
+    // llvmpipe it takes a 1280x720 view of the bundled room from 2.3 to 1.7 blits, but differs
+    // from trilinear by up to 28/255 at mortar lines, with a sharpness step where the LOD passes
+    // 0.5 (docs/performance.md, issue 12's third round).
+    bool mip_nearest = false;
     std::string version;
     std::string renderer;
 };
