@@ -28,7 +28,7 @@ struct LightLayer;
 inline constexpr double kMeshMaxErrorTexels = 1.0 / 64.0;
 inline constexpr double kCapElevationDeg = 80.0;
 
-// Texture t at a pixel = interpolated ty + ks s (1 - s) + kq p (1 - p) (view_mesh.frag.glsl): two
+// Texture t at a pixel = interpolated ty + ks s (1 - s) + kq p (1 - p) (view_mesh.frag.glsl): four
 // multiply-adds on one vec4 and one vec2 varying, no square root. s runs 0..1 across the cell's
 // chord and p 0..1 across its row band (every cell has its own four vertices, so both restart at
 // each cell; positions are the same bit for bit, so no crack). ks undoes the chord's inward sag:
