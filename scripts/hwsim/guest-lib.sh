@@ -77,6 +77,17 @@ hwsim_app_alive() {
   hwsim_fail "panolight run exited early (status $status)"
 }
 
+# hwsim_stop_app: SIGTERM to the player started as HWSIM_APP_PID (failing at once, with its log,
+# when it had already exited) and waits for it; its exit status goes to hwsim_app_status.
+hwsim_stop_app() {
+  hwsim_app_alive
+  local app_pid=$HWSIM_APP_PID
+  HWSIM_APP_PID=
+  kill -TERM "$app_pid"
+  hwsim_app_status=0
+  wait "$app_pid" || hwsim_app_status=$?
+}
+
 # hwsim_wait_trace_detents TRACE N SECONDS: until the trace's detents reach N
 hwsim_wait_trace_detents() {
   local deadline=$(( $(date +%s) + $3 )) got=
@@ -190,4 +201,34 @@ hwsim_wait_trace_count() {
     sleep 0.1
   done
   hwsim_fail "trace $1: $(hwsim_trace_frames "$1") frames after $3 s, expected $2"
+}
+
+# --- Several scenarios in one boot (the CTest fixture pattern, tests/hwsim/scenarios_host.sh) --
+
+# hwsim_host_check ARGS...: check_trace.py's arguments for this scenario, run on the host
+# afterwards (Python under TCG costs 2-5 s a call); written to $work/check-args.
+hwsim_host_check() {
+  printf '%s\n' "$@" > "${work:?}/check-args"
+}
+
+# hwsim_run_scenarios FUNCTION SCENARIO[,SCENARIO...]: runs FUNCTION SCENARIO for each in a
+# subshell (hwsim_fail ends only that one) with work=$HWSIM_WORK/SCENARIO, a fresh folder; its
+# output goes to SCENARIO/guest.log, its status to SCENARIO/guest-status (the host reads both).
+# Fails (after running them all) when any failed.
+hwsim_run_scenarios() {
+  local fn=$1 all=${HWSIM_WORK:-/tmp} one status t1 failed=
+  for one in ${2//,/ }; do
+    work="$all/$one"
+    rm -rf "$work"
+    mkdir -p "$work"
+    t1=$(cut -d' ' -f1 /proc/uptime)
+    status=0
+    ( "$fn" "$one" ) > "$work/guest.log" 2>&1 || status=$?
+    echo "$status" > "$work/guest-status"
+    sed "s/^/[$one] /" "$work/guest.log" >&2
+    hwsim_note "scenario $one: status $status in $(awk -v a="$t1" -v b="$(cut -d' ' -f1 /proc/uptime)" 'BEGIN { printf "%.1f", b - a }') s"
+    [ "$status" = 0 ] || failed="$failed $one"
+  done
+  work=$all
+  [ -z "$failed" ] || hwsim_fail "scenarios failed:$failed"
 }

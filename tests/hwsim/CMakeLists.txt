@@ -108,8 +108,12 @@ hwsim_add_test(run_hid run_hid.sh)
 # libgpiod v2 for real: a second build of panolight against libgpiod 2.x built from Debian 13's
 # own source package (scripts/hwsim/setup-gpiod2.sh; Debian 12 has only 1.6), and the GPIO tests
 # again with its binaries in the guest (they find libgpiod.so.3 through their RUNPATH).
-# hwsim.v2.build configures and builds it (CTest fixture); the tests reuse this build's drivers,
-# which do not link libgpiod. Set PANOLIGHT_HWSIM_GPIOD2_PREFIX to setup-gpiod2.sh --print-prefix.
+# The target hwsim_gpiod2 (in ALL, after this build's panolight and hwsim_input_events, so that
+# the shared ccache holds all but the objects that see gpiod.h) configures and builds it: a build
+# step, not a test (it was the fixture hwsim.v2.build: up to 197 s of the timed lane after a
+# change to many files). hwsim.v2.binaries, the tests' fixture, only checks it is there and up to
+# date. The tests reuse this build's drivers, which do not link libgpiod. Set
+# PANOLIGHT_HWSIM_GPIOD2_PREFIX to setup-gpiod2.sh --print-prefix.
 set(PANOLIGHT_HWSIM_GPIOD2_PREFIX "" CACHE PATH
     "libgpiod 2.x prefix (scripts/hwsim/setup-gpiod2.sh --print-prefix): adds the hwsim.v2.* tests")
 if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 2 AND
@@ -117,11 +121,14 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   # Beside this build, at the same depth below the source tree: ccache (CCACHE_BASEDIR) then sees
   # the same relative paths and compiler lines, and only what includes gpiod.h is compiled again.
   set(v2_build ${CMAKE_BINARY_DIR}-gpiod2)
-  add_test(NAME hwsim.v2.build
-           COMMAND ${CMAKE_SOURCE_DIR}/scripts/hwsim/build-gpiod2.sh ${PANOLIGHT_HWSIM_GPIOD2_PREFIX}
-                   ${CMAKE_SOURCE_DIR} ${v2_build} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER})
-  set_tests_properties(hwsim.v2.build PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 1800
-                       FIXTURES_SETUP hwsim_gpiod2)
+  set(v2_args ${PANOLIGHT_HWSIM_GPIOD2_PREFIX} ${CMAKE_SOURCE_DIR} ${v2_build} ${CMAKE_BUILD_TYPE}
+      ${CMAKE_CXX_COMPILER})
+  add_custom_target(hwsim_gpiod2 ALL
+    COMMAND ${CMAKE_SOURCE_DIR}/scripts/hwsim/build-gpiod2.sh ${v2_args}
+    COMMENT "hwsim: panolight and hwsim_input_events against libgpiod 2 in ${v2_build}" USES_TERMINAL)
+  add_dependencies(hwsim_gpiod2 panolight hwsim_input_events)
+  add_test(NAME hwsim.v2.binaries COMMAND ${CMAKE_SOURCE_DIR}/scripts/hwsim/build-gpiod2.sh --check ${v2_args})
+  set_tests_properties(hwsim.v2.binaries PROPERTIES LABELS hwsim TIMEOUT 60 FIXTURES_SETUP hwsim_gpiod2)
   # The same layout as this build: the v2 binaries live at the same relative paths.
   file(RELATIVE_PATH v2_events_rel ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hwsim_input_events)
   set(v2_env ${hwsim_env})
@@ -135,7 +142,8 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
     add_test(NAME hwsim.v2.${name}
              COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                      ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-    set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RUN_SERIAL TRUE TIMEOUT 450
+    # The same timing lock as their v1 twins (hwsim_add_test), no longer RUN_SERIAL.
+    set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing TIMEOUT 450
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
@@ -143,48 +151,61 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
   hwsim_add_v2_test(run_gpio run_gpio.sh)
 endif()
 
+# Shared boots: one guest boot runs several scenarios one after the other (a player start under
+# TCG costs 7-19 s, a boot 5-11 s more), checked on the host afterwards (scenarios_host.sh): the
+# boot is a CTest fixture (hwsim.<BOOT>.run, scenarios_host.sh --record) and each scenario its own
+# test reading its verdict (scenario_result.sh), so one scenario's failure fails its test only.
+# hwsim_add_boot(BOOT "TEST=SCENARIO;..." COMMAND... [ENV VAR=VALUE...]): COMMAND gets the
+# scenarios as its last argument joined by commas, where it holds @SCENARIOS@.
+function(hwsim_add_boot boot tests)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "COMMAND;ENV")
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${boot})
+  set(scenarios "")
+  foreach(pair IN LISTS tests)
+    string(REPLACE "=" ";" pair "${pair}")
+    list(GET pair 1 scenario)
+    list(APPEND scenarios ${scenario})
+  endforeach()
+  string(REPLACE ";" "," scenarios "${scenarios}")
+  list(TRANSFORM arg_COMMAND REPLACE "@SCENARIOS@" "${scenarios}")
+  list(TRANSFORM arg_COMMAND REPLACE "@WORK@" "${work}")
+  add_test(NAME hwsim.${boot}.run COMMAND ${arg_COMMAND})
+  set_tests_properties(hwsim.${boot}.run PROPERTIES LABELS hwsim TIMEOUT 450 FIXTURES_SETUP hwsim_${boot}
+                       ENVIRONMENT "${hwsim_env};HWSIM_RUN_GUEST_ARGS=--share ${CMAKE_BINARY_DIR};${arg_ENV}")
+  foreach(pair IN LISTS tests)
+    string(REPLACE "=" ";" pair "${pair}")
+    list(GET pair 0 name)
+    list(GET pair 1 scenario)
+    add_test(NAME hwsim.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario_result.sh ${work} ${scenario})
+    set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 30 FIXTURES_REQUIRED hwsim_${boot})
+  endforeach()
+endfunction()
+
 # The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
 # (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
-# One boot runs several scenarios (a player start under TCG costs 10-20 s, a boot with the DRM
-# modules ~7 s more): the boot is a CTest fixture (hwsim.kms_<boot>.run, kms_host.sh --record) and
-# each scenario is its own test reading its verdict (kms_result.sh). Not RUN_SERIAL: no edge
-# timing here, two boots may share the two cores.
+# At most two full player starts a boot, so that a boot stays near 30 s. Not in hwsim_timing: no
+# edge timing here, two boots may share the two cores.
 if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
   function(hwsim_add_kms_boot boot driver size tests)
-    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/kms_${boot})
-    set(scenarios "")
-    foreach(pair IN LISTS tests)
-      string(REPLACE "=" ";" pair "${pair}")
-      list(GET pair 1 scenario)
-      list(APPEND scenarios ${scenario})
-    endforeach()
-    string(REPLACE ";" "," scenarios "${scenarios}")
-    add_test(NAME hwsim.kms_${boot}.run
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh --record ${work} ${driver} ${size} ${scenarios})
-    set_tests_properties(hwsim.kms_${boot}.run PROPERTIES LABELS hwsim TIMEOUT 450 FIXTURES_SETUP hwsim_kms_${boot}
-                         ENVIRONMENT "${hwsim_env};HWSIM_RUN_GUEST_ARGS=--share ${CMAKE_BINARY_DIR};${ARGN}")
-    foreach(pair IN LISTS tests)
-      string(REPLACE "=" ";" pair "${pair}")
-      list(GET pair 0 name)
-      list(GET pair 1 scenario)
-      add_test(NAME hwsim.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_result.sh ${work} ${scenario})
-      set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim TIMEOUT 30 FIXTURES_REQUIRED hwsim_kms_${boot})
-    endforeach()
+    hwsim_add_boot(kms_${boot} "${tests}"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kms_host.sh --record @WORK@ ${driver} ${size} @SCENARIOS@
+      ENV ${ARGN})
   endfunction()
   # bochs: xmax/ymax bound the EDID's modes (up to 1920x1080 for the hd scenario); vgamem=32M:
   # the default 16 MB cannot hold the two 1920x1080 buffers a page flip needs (docs/hwsim.md).
-  hwsim_add_kms_boot(bochs bochs 320x240,xmax=1920,ymax=1080,vgamem=32M
-    "kms_bochs_atomic=screen;kms_bochs_legacy=screen-legacy;kms_badmode=badmode;kms_master=master;kms_bochs_1080p=hd")
+  set(bochs_hd 320x240,xmax=1920,ymax=1080,vgamem=32M)
+  hwsim_add_kms_boot(bochs bochs ${bochs_hd} "kms_bochs_atomic=screen;kms_badmode=badmode;kms_master=master")
+  hwsim_add_kms_boot(legacy bochs ${bochs_hd} "kms_bochs_legacy=screen-legacy;kms_bochs_1080p=hd")
   # With a second device, bochs with its default 16 MB of vgamem (loaded only by the enomem
   # scenario, after fail, as card1): 1920x1080's first page flip gets ENOMEM.
   hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail;kms_bochs_enomem=enomem"
                      HWSIM_KMS_EXTRA_DEVICE=bochs-display,xres=320,yres=240,xmax=1920,ymax=1080)
-  # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.25-2.5 s on the loaded machine, and QEMU's
+  # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.1-2.6 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
-  # refresh only this way.
+  # refresh only this way. 7 frames: 5 intervals for check_trace.py's 4 (12 cost 11 s more).
   hwsim_add_kms_boot(pacing bochs 320x240,xmax=640,ymax=480,refresh_rate=500 "kms_pacing=pacing"
-                     HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=12)
+                     HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=7)
 endif()
 
 # An out-of-source build folder under /tmp (issue: it used to fail every test with exit 127).
@@ -194,17 +215,13 @@ if(DRM_FOUND)
 endif()
 
 # evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a
-# PowerMate, read by `panolight run --input evdev:name=...`.
+# PowerMate, read by `panolight run --input evdev:name=...`; both in one boot (uinput loaded once).
 if(EVDEV_FOUND)
   add_executable(hwsim_uinput_knob hwsim_uinput_knob.cpp)
   target_compile_features(hwsim_uinput_knob PRIVATE cxx_std_20)
   target_link_libraries(hwsim_uinput_knob PRIVATE pl_warnings)
-  foreach(type rotary powermate)
-    set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/evdev_${type})
-    add_test(NAME hwsim.evdev_${type}
-             COMMAND ${hwsim_run_guest} --timeout 300 --work ${work} --share ${CMAKE_BINARY_DIR}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/evdev_run.sh ${type})
-    set_tests_properties(hwsim.evdev_${type} PROPERTIES LABELS hwsim TIMEOUT 330
-                         ENVIRONMENT "${hwsim_env};HWSIM_UINPUT_KNOB=$<TARGET_FILE:hwsim_uinput_knob>")
-  endforeach()
+  hwsim_add_boot(evdev "evdev_rotary=rotary;evdev_powermate=powermate"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_host.sh --record @WORK@ @SCENARIOS@
+            -- ${CMAKE_CURRENT_SOURCE_DIR}/evdev_run.sh @SCENARIOS@
+    ENV HWSIM_UINPUT_KNOB=$<TARGET_FILE:hwsim_uinput_knob>)
 endif()

@@ -1,62 +1,65 @@
 #!/usr/bin/env bash
-# evdev_run.sh TYPE (hwsim guest): `panolight run --input evdev:name=...` on a uinput device that
-# plays a knob's kernel driver (hwsim_uinput_knob): TYPE rotary, the rotary-encoder driver's
+# evdev_run.sh TYPE[,TYPE...] (hwsim guest): `panolight run --input evdev:name=...` on a uinput
+# device that plays a knob's kernel driver (hwsim_uinput_knob). The types share one boot (and one
+# uinput load; tests/hwsim/scenarios_host.sh is the host side, one CTest test a type): each runs in
+# $HWSIM_WORK/TYPE and leaves guest-status, guest.log and check-args. TYPE rotary, the rotary-encoder driver's
 # REL_X, unplugged and plugged back as its REL_DIAL variant (linux,axis); or powermate, a Griffin
 # PowerMate's REL_DIAL + BTN_0, unplugged and plugged back. The knob turns 1, 5, -2; then a second
 # reader checks that the player holds the device grabbed (EVIOCGRAB: busy, and it sees nothing of
 # one more step); the PowerMate clicks (axis -> elevation) and turns 3; unplug, 0.5 s, plug, turn 2.
-# check_trace.py: the detents plateaus and axes, one disconnect shorter than the unplug + 1 s.
-# Needs PANOLIGHT_BIN, HWSIM_UINPUT_KNOB, HWSIM_CHECK_TRACE.
+# check_trace.py (on the host): the detents plateaus and axes, one disconnect shorter than the
+# unplug + 1 s. Needs PANOLIGHT_BIN, HWSIM_UINPUT_KNOB.
 set -euo pipefail
 . "${HWSIM_LIB:?}"
-type=${1:?rotary or powermate}
+types=${1:?rotary or powermate, or both: rotary,powermate}
 app=${PANOLIGHT_BIN:?}
 knob=${HWSIM_UINPUT_KNOB:?}
-check=${HWSIM_CHECK_TRACE:?}
-work=${HWSIM_WORK:-/tmp}
-trace="$work/evdev-$type-trace.jsonl"
 hwsim_modprobe uinput
-hwsim_write_config "$work/hwsim.toml"
-hwsim_write_scene "$work/scene.toml"
-case "$type" in
-  rotary) first=rotary-rel-x second=rotary-dial name=rotary middle=() plateaus=0,1:az,6:az,4:az,5:az,7:az ;;
-  powermate) first=powermate second=powermate name=PowerMate middle=(click wait 800 turn 3 wait 800)
-             plateaus=0,1:az,6:az,4:az,5:az,8:el,10:el ;;
-  *) hwsim_fail "evdev_run.sh: unknown type '$type'" ;;
-esac
-rm -f "$trace" "$work/go" "$work/go2" "$work/done"
-"$knob" --type "$first" plug wait-file "$work/go" turn 1 wait-file "$work/go2" turn 5 wait 800 turn -2 wait 800 \
-  expect-grabbed wait 800 "${middle[@]}" unplug wait 500 type "$second" plug turn 2 wait-file "$work/done" \
-  > "$work/knob.txt" 2>&1 &
-knob_pid=$!
-for i in $(seq 1 600); do grep -q "^plug: '" "$work/knob.txt" 2>/dev/null && break; sleep 0.05; done
-grep -q "^plug: '" "$work/knob.txt" || hwsim_fail "the uinput knob did not appear: $(tail -n 2 "$work/knob.txt")"
-"$app" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size 64x36 --clock real \
-  --duration 240 --input "evdev:name=$name" --trace "$trace" > "$work/run.log" 2>&1 &
-pid=$!
-HWSIM_APP_PID=$pid HWSIM_APP_LOG="$work/run.log"
-trap 'touch "$work/done"; kill "$pid" "$knob_pid" 2>/dev/null || true' EXIT
-hwsim_wait_trace_frames "$trace" 240
-sleep 1
-touch "$work/go"
-hwsim_wait_trace_detents "$trace" 1 30 # the first recompute runs cold code
-sleep 0.6
-touch "$work/go2"
-final=${plateaus##*,}; final=${final%%:*}
-hwsim_wait_trace_detents "$trace" "$final" 40
-sleep 0.6
-hwsim_app_alive
-HWSIM_APP_PID=
-kill -TERM "$pid"
-status=0
-wait "$pid" || status=$?
-trap - EXIT
-touch "$work/done"
-wait "$knob_pid" || hwsim_fail "hwsim_uinput_knob failed: $(tail -n 3 "$work/knob.txt")"
-[ "$status" = 0 ] || { tail -n 20 "$work/run.log"; hwsim_fail "panolight run exited $status"; }
-grep -q "expect-grabbed: EVIOCGRAB busy, a second reader saw 0 events" "$work/knob.txt" ||
-  hwsim_fail "no grab check in $(cat "$work/knob.txt")"
-grep -q "input: evdev knob back on" "$work/run.log" || hwsim_fail "the player did not say the knob came back"
-hwsim_note "$(grep -E "evdev knob" "$work/run.log" | sed 's/^.*input: //' | tr '\n' ';')"
-hwsim_python "$check" "$trace" --plateaus "$plateaus" --disconnects 1 --max-disconnect-s 1.5
-echo "evdev_run $type: PASS"
+
+run_type() { # TYPE, in work=$HWSIM_WORK/TYPE (hwsim_run_scenarios)
+  type=$1
+  trace="$work/evdev-$type-trace.jsonl"
+  hwsim_write_config "$work/hwsim.toml"
+  hwsim_write_scene "$work/scene.toml"
+  case "$type" in
+    rotary) first=rotary-rel-x second=rotary-dial name=rotary middle=() plateaus=0,1:az,6:az,4:az,5:az,7:az ;;
+    powermate) first=powermate second=powermate name=PowerMate middle=(click wait 800 turn 3 wait 800)
+               plateaus=0,1:az,6:az,4:az,5:az,8:el,10:el ;;
+    *) hwsim_fail "evdev_run.sh: unknown type '$type'" ;;
+  esac
+  rm -f "$trace" "$work/go" "$work/go2" "$work/done"
+  "$knob" --type "$first" plug wait-file "$work/go" turn 1 wait-file "$work/go2" turn 5 wait 800 turn -2 wait 800 \
+    expect-grabbed wait 800 "${middle[@]}" unplug wait 500 type "$second" plug turn 2 wait-file "$work/done" \
+    > "$work/knob.txt" 2>&1 &
+  knob_pid=$!
+  for i in $(seq 1 600); do grep -q "^plug: '" "$work/knob.txt" 2>/dev/null && break; sleep 0.05; done
+  grep -q "^plug: '" "$work/knob.txt" || hwsim_fail "the uinput knob did not appear: $(tail -n 2 "$work/knob.txt")"
+  "$app" run --config "$work/hwsim.toml" --scene "$work/scene.toml" --display headless --size 64x36 --clock real \
+    --duration 240 --input "evdev:name=$name" --trace "$trace" > "$work/run.log" 2>&1 &
+  pid=$!
+  HWSIM_APP_PID=$pid HWSIM_APP_LOG="$work/run.log"
+  trap 'touch "$work/done"; kill "$pid" "$knob_pid" 2>/dev/null || true' EXIT
+  hwsim_wait_trace_frames "$trace" 240
+  sleep 1
+  touch "$work/go"
+  hwsim_wait_trace_detents "$trace" 1 30 # the first recompute runs cold code
+  sleep 0.6
+  touch "$work/go2"
+  final=${plateaus##*,}; final=${final%%:*}
+  hwsim_wait_trace_detents "$trace" "$final" 40
+  sleep 0.6
+  hwsim_stop_app
+  status=$hwsim_app_status
+  trap - EXIT
+  touch "$work/done"
+  wait "$knob_pid" || hwsim_fail "hwsim_uinput_knob failed: $(tail -n 3 "$work/knob.txt")"
+  [ "$status" = 0 ] || { tail -n 20 "$work/run.log"; hwsim_fail "panolight run exited $status"; }
+  grep -q "expect-grabbed: EVIOCGRAB busy, a second reader saw 0 events" "$work/knob.txt" ||
+    hwsim_fail "no grab check in $(cat "$work/knob.txt")"
+  grep -q "input: evdev knob back on" "$work/run.log" || hwsim_fail "the player did not say the knob came back"
+  hwsim_note "$(grep -E "evdev knob" "$work/run.log" | sed 's/^.*input: //' | tr '\n' ';')"
+  hwsim_host_check "$trace" --plateaus "$plateaus" --disconnects 1 --max-disconnect-s 1.5
+  echo "evdev_run $type: PASS (guest part)"
+}
+
+hwsim_run_scenarios run_type "$types"

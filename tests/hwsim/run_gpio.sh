@@ -48,11 +48,8 @@ phase -3 --edge-us 60 --bounce 2 --seed 8 --detent-ms 60 turn -30
 "$drv" --label "$label" press wait 100 release > /dev/null # clean: see button_bounce.sh
 sleep 0.3
 phase 2 --detent-ms 30 turn 5
-hwsim_app_alive
-HWSIM_APP_PID=
-kill -TERM "$pid"
-status=0
-wait "$pid" || status=$?
+hwsim_stop_app
+status=$hwsim_app_status
 trap - EXIT
 [ "$status" = 0 ] || { tail -n 20 "$work/run-gpio.log"; hwsim_fail "panolight run exited $status"; }
 hwsim_python "$check" "$trace" --plateaus 0,1:az,10:az,3:az,27:az,-3:az,2:el --disconnects 0

@@ -47,11 +47,8 @@ touch "$work/go2"
 hwsim_wait_trace_detents "$trace" 15 30
 kill -0 "$knob_pid" 2>/dev/null || hwsim_fail "hwsim_uhid_knob stopped early: $(tail -n 3 "$work/knob-run.txt")"
 sleep 0.6
-hwsim_app_alive
-HWSIM_APP_PID=
-kill -TERM "$pid"
-status=0
-wait "$pid" || status=$?
+hwsim_stop_app
+status=$hwsim_app_status
 trap - EXIT
 touch "$work/done"
 wait "$knob_pid" || hwsim_fail "hwsim_uhid_knob failed: $(tail -n 3 "$work/knob-run.txt")"
