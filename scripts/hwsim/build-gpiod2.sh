@@ -31,12 +31,14 @@ targets=(panolight hwsim_input_events)
 check_current() { # the v2 build exists and ninja has nothing left to do in it
   [ -f "$build/CMakeCache.txt" ] && [ -f "$build/build.ninja" ] ||
     die "no v2 build in $build (build the main tree's target hwsim_gpiod2: cmake --build --preset default)"
-  # Stale binaries would test old code: ninja's dry run must find nothing to do (a changed
-  # CMakeLists.txt shows up as the regeneration step).
-  pending=$(ninja -C "$build" -n "${targets[@]}" 2>&1) || die "ninja -n in $build failed: $pending"
-  case "$pending" in *"no work to do"*) ;; *)
-    die "the v2 build in $build is out of date ($(printf '%s\n' "$pending" | grep -c '^\[') steps; build the main tree's target hwsim_gpiod2)" ;;
-  esac
+  # Stale binaries would test old code. ninja's dry run (-n) cannot tell: it always lists the
+  # glob re-check and the CMake re-run behind it. So ninja runs for real and must do nothing
+  # but that check; a compile or link step means the build step was skipped (the binaries are
+  # current afterwards, but this run fails, so that the cost shows where it belongs).
+  out=$(ninja -C "$build" "${targets[@]}" 2>&1) || die "ninja in $build failed: $(printf '%s\n' "$out" | tail -n 20)"
+  steps=$(printf '%s\n' "$out" | grep -cE '(Building|Linking) ' || true)
+  [ "$steps" = 0 ] ||
+    die "the v2 build in $build was out of date ($steps compile/link steps ran now; build the main tree's target hwsim_gpiod2)"
 }
 
 build_tree() { # configure (once) and build the two targets

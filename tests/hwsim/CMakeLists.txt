@@ -1,11 +1,14 @@
 # tests/hwsim: the hardware-simulation lane (docs/hwsim.md). The driver programs run inside a
 # QEMU guest booted by scripts/hwsim/run-guest.sh (image from scripts/hwsim/setup.sh) and turn a
 # gpio-sim encoder or a uhid knob while the app (or a stand-in reader) watches; each test is one
-# guest boot. Label `hwsim`. The tests with edge or reconnect timing hold RESOURCE_LOCK hwsim_timing
-# (one of them at a time; it was RUN_SERIAL, which kept the second core idle for 419 s of the
-# lane): one of them may now share the two cores with one kms, evdev or layout guest. Measured
-# once at load 5-7 (docs/hwsim.md): all passed, button_bounce needed no retry, the HID reopen
-# 91-92 ms. Should they turn flaky under load, RUN_SERIAL TRUE in hwsim_add_test brings it back.
+# guest boot. Label `hwsim`. The tests with edge or reconnect timing hold a RESOURCE_LOCK: the
+# GPIO ones (edges, bounce, the v1 queue; v1 and v2) hwsim_timing_gpio, the HID ones (reopen and
+# disconnect within 1 s) hwsim_timing_hid: one of each kind at a time. It was RUN_SERIAL, which
+# kept the second core idle for 419 s of the lane, then one lock for all ten (a 390 s chain at
+# load 6-9, longer than the rest of the lane). Beside a GPIO guest an HID guest takes the same
+# core that a kms, evdev or layout guest would (ctest -j2: two guests at most), so the split adds
+# no load to either. Should they turn flaky under load, one lock again (or RUN_SERIAL TRUE in
+# hwsim_add_test) brings the old behaviour back.
 add_executable(hwsim_gpio_driver hwsim_gpio_driver.cpp)
 target_compile_features(hwsim_gpio_driver PRIVATE cxx_std_20)
 target_link_libraries(hwsim_gpio_driver PRIVATE pl_warnings)
@@ -71,39 +74,40 @@ if(DRM_FOUND)
 endif()
 list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
 
-# hwsim_add_test(NAME SCRIPT): one guest boot running tests/hwsim/SCRIPT; its trace files and the
+# hwsim_add_test(NAME SCRIPT gpio|hid): one guest boot running tests/hwsim/SCRIPT, holding
+# hwsim_timing_gpio or hwsim_timing_hid; its trace files and the
 # guest console stay in the build tree under hwsim-work/NAME.
-function(hwsim_add_test name script)
+function(hwsim_add_test name script kind)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/hwsim-work/${name})
   add_test(NAME hwsim.${name}
            COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing TIMEOUT 450
+  set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_${kind} TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
 endfunction()
 
 # Stand-ins: the kernel paths themselves, read with libgpiod's gpiomon and with hidapi.
-hwsim_add_test(gpio_edges gpio_edges.sh)
+hwsim_add_test(gpio_edges gpio_edges.sh gpio)
 if(HIDAPI_FOUND)
-  hwsim_add_test(hid_hotplug hid_hotplug.sh)
+  hwsim_add_test(hid_hotplug hid_hotplug.sh hid)
 endif()
 
 # The app's input backends (pl_input) against the kernel.
 if(GPIOD_FOUND)
-  hwsim_add_test(input_gpio input_gpio.sh)
+  hwsim_add_test(input_gpio input_gpio.sh gpio)
 endif()
 if(HIDAPI_FOUND)
-  hwsim_add_test(input_hid input_hid.sh)
+  hwsim_add_test(input_hid input_hid.sh hid)
 endif()
 if(GPIOD_FOUND)
   # Bouncing clicks, with edges lost in gpio-sim: one press and one release each (the backend
   # reads the SW line when the debounce window ends).
-  hwsim_add_test(button_bounce button_bounce.sh)
+  hwsim_add_test(button_bounce button_bounce.sh gpio)
 endif()
 
 # The app: `panolight run` against the simulated encoder and knob.
-hwsim_add_test(run_gpio run_gpio.sh)
-hwsim_add_test(run_hid run_hid.sh)
+hwsim_add_test(run_gpio run_gpio.sh gpio)
+hwsim_add_test(run_hid run_hid.sh hid)
 
 # libgpiod v2 for real: a second build of panolight against libgpiod 2.x built from Debian 13's
 # own source package (scripts/hwsim/setup-gpiod2.sh; Debian 12 has only 1.6), and the GPIO tests
@@ -143,7 +147,7 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
              COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                      ${CMAKE_CURRENT_SOURCE_DIR}/${script})
     # The same timing lock as their v1 twins (hwsim_add_test), no longer RUN_SERIAL.
-    set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing TIMEOUT 450
+    set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_gpio TIMEOUT 450
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
@@ -183,7 +187,7 @@ endfunction()
 
 # The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
 # (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
-# At most two full player starts a boot, so that a boot stays near 30 s. Not in hwsim_timing: no
+# At most two full player starts a boot, so that a boot stays near 30 s. Not in a timing lock: no
 # edge timing here, two boots may share the two cores.
 if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
