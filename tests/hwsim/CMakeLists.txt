@@ -74,6 +74,10 @@ if(DRM_FOUND)
 endif()
 list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
 
+# The GPIO lock's tests are the lane's critical path (seven in a row, 285 s of 744 at load 17):
+# ctest -j2 starts the highest COST first, so they start at once and run back to back in one slot
+# while the other takes the rest; from its own timing data ctest started them last (455 s wall).
+set(hwsim_cost_gpio 1000)
 # hwsim_add_test(NAME SCRIPT gpio|hid): one guest boot running tests/hwsim/SCRIPT, holding
 # hwsim_timing_gpio or hwsim_timing_hid; its trace files and the
 # guest console stay in the build tree under hwsim-work/NAME.
@@ -84,6 +88,9 @@ function(hwsim_add_test name script kind)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_${kind} TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
+  if(kind STREQUAL gpio)
+    set_tests_properties(hwsim.${name} PROPERTIES COST ${hwsim_cost_gpio})
+  endif()
 endfunction()
 
 # Stand-ins: the kernel paths themselves, read with libgpiod's gpiomon and with hidapi.
@@ -148,6 +155,7 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
                      ${CMAKE_CURRENT_SOURCE_DIR}/${script})
     # The same timing lock as their v1 twins (hwsim_add_test), no longer RUN_SERIAL.
     set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_gpio TIMEOUT 450
+                         COST ${hwsim_cost_gpio}
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
