@@ -5,9 +5,9 @@
 # GPIO ones (edges, bounce, the v1 queue; v1 and v2) hwsim_timing_gpio, the HID ones (reopen and
 # disconnect within 1 s) hwsim_timing_hid: one of each kind at a time. It was RUN_SERIAL, which
 # kept the second core idle for 419 s of the lane, then one lock for all ten (a 390 s chain at
-# load 6-9, longer than the rest of the lane). Beside a GPIO guest an HID guest takes the same
-# core that a kms, evdev or layout guest would (ctest -j2: two guests at most), so the split adds
-# no load to either. Should they turn flaky under load, one lock again (or RUN_SERIAL TRUE in
+# load 6-9, longer than the rest of the lane). With ctest -j2 there are two guests at most: a
+# GPIO guest beside an HID guest shares the cores as it would beside a kms, evdev or layout
+# guest. Should they turn flaky under load, one lock again (or RUN_SERIAL TRUE in
 # hwsim_add_test) brings the old behaviour back.
 add_executable(hwsim_gpio_driver hwsim_gpio_driver.cpp)
 target_compile_features(hwsim_gpio_driver PRIVATE cxx_std_20)
@@ -74,10 +74,6 @@ if(DRM_FOUND)
 endif()
 list(APPEND hwsim_env HWSIM_COMPARE_SCREEN=$<TARGET_FILE:hwsim_compare_screen>)
 
-# The GPIO lock's tests are the lane's critical path (seven in a row, 285 s of 744 at load 17):
-# ctest -j2 starts the highest COST first, so they start at once and run back to back in one slot
-# while the other takes the rest; from its own timing data ctest started them last (455 s wall).
-set(hwsim_cost_gpio 1000)
 # hwsim_add_test(NAME SCRIPT gpio|hid): one guest boot running tests/hwsim/SCRIPT, holding
 # hwsim_timing_gpio or hwsim_timing_hid; its trace files and the
 # guest console stay in the build tree under hwsim-work/NAME.
@@ -88,9 +84,6 @@ function(hwsim_add_test name script kind)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_${kind} TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
-  if(kind STREQUAL gpio)
-    set_tests_properties(hwsim.${name} PROPERTIES COST ${hwsim_cost_gpio})
-  endif()
 endfunction()
 
 # Stand-ins: the kernel paths themselves, read with libgpiod's gpiomon and with hidapi.
@@ -153,9 +146,10 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
     add_test(NAME hwsim.v2.${name}
              COMMAND ${hwsim_run_guest} --timeout 420 --work ${work} --share ${CMAKE_BINARY_DIR}
                      ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-    # The same timing lock as their v1 twins (hwsim_add_test), no longer RUN_SERIAL.
+    # The v1 twins' timing lock (hwsim_add_test), no longer RUN_SERIAL. A lock of their own let the
+    # lane finish in 334 s, but hwsim.button_bounce then failed once in its stall phase (3 presses
+    # for 2 clicks) with v2.button_bounce beside it (docs/hwsim.md): taken back, cause not proven.
     set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_gpio TIMEOUT 450
-                         COST ${hwsim_cost_gpio}
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
