@@ -5,6 +5,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -20,10 +22,15 @@ struct RawImage {
     std::vector<unsigned char> bytes; // width * height * channels samples, host byte order
 };
 
+// The header's size against the caps: checked before any pixel memory or the plugin.
+inline bool image_over_limits(int64_t width, int64_t height, int64_t max_pixels, int max_side) {
+    return width > max_side || height > max_side || width * height > max_pixels;
+}
+
 // The same one-line text whichever decoder read the header.
 inline bool image_within_limits(const std::string& path, int64_t width, int64_t height, int64_t max_pixels,
                                 int max_side, std::string* error) {
-    if (width > max_side || height > max_side || width * height > max_pixels) {
+    if (image_over_limits(width, height, max_pixels, max_side)) {
         *error = path + ": image is " + std::to_string(width) + "x" + std::to_string(height) + ", over the limit of " +
                  std::to_string(max_pixels) + " pixels and " + std::to_string(max_side) + " per side";
         return false;
@@ -42,8 +49,38 @@ inline std::string image_error_line(std::string s) {
 // caller then goes to the plugin).
 enum class Decoded { ok, failed, use_oiio };
 
-Decoded decode_png(const std::string& path, int64_t max_pixels, int max_side, RawImage* out, std::string* error);
-Decoded decode_jpeg(const std::string& path, int64_t max_pixels, int max_side, RawImage* out, std::string* error);
+// What a library decoder's read reports back. The libraries longjmp() out of their errors, so the
+// read is a C-style function that fills plain fields; decode_file() (image_load.cpp) turns the
+// report into Decoded and the one-line errors, the same for every decoder.
+struct DecodeReport {
+    int64_t max_pixels = 0;             // the caps (in)
+    int max_side = 0;
+    std::vector<unsigned char>* pixels = nullptr; // where the samples go (in; filled by grow_pixels)
+    int64_t width = 0, height = 0;      // from the header
+    int channels = 0;
+    SampleKind kind = SampleKind::u8;
+    bool too_big = false;               // over the caps: read no pixels, load no plugin
+    bool needs_oiio = false;            // a kind the plugin decodes (CMYK JPEG, PNG with alpha)
+    bool no_memory = false;             // the pixel buffer could not be had
+    bool in_pixels = false;             // where the library stopped, when it did: pixels, else the header
+    char message[256] = {};             // the library's text, when it stopped
+};
+// true: the read ran to its end (pixels read, or too_big / needs_oiio / no_memory set); false:
+// the library stopped it (message, in_pixels).
+using DecodeRead = bool (*)(FILE* file, DecodeReport* report);
+bool read_png(FILE* file, DecodeReport* report);
+bool read_jpeg(FILE* file, DecodeReport* report);
+
+// The pixel buffer, or null when there is no memory for it (never throws: it is called between
+// a library's setjmp() and its longjmp()s).
+inline unsigned char* grow_pixels(std::vector<unsigned char>* v, size_t bytes) noexcept {
+    try {
+        v->assign(bytes, 0);
+        return v->data();
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+}
 bool encode_png(int width, int height, int channels, const unsigned char* pixels, std::vector<unsigned char>* png,
                 std::string* error);
 

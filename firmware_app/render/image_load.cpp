@@ -164,6 +164,48 @@ void tone_map_pixel(const float* rgb, double exposure, unsigned char* out) {
     for (int k = 0; k < 3; ++k) out[k] = encode_srgb(c[k] * scale);
 }
 
+namespace {
+
+// One library decoder (read_png, read_jpeg) on one file, and what its report means: the same
+// messages, caps and plugin hand-off whichever library read it.
+Decoded decode_file(DecodeRead read, const std::string& path, const ImageLoadOptions& options, RawImage* out,
+                    std::string* error) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        *error = path + ": cannot read image: " + std::strerror(errno);
+        return Decoded::failed;
+    }
+    DecodeReport r;
+    r.max_pixels = options.max_pixels;
+    r.max_side = options.max_side;
+    r.pixels = &out->bytes;
+    const bool ran = read(f, &r);
+    std::fclose(f);
+    if (!ran) {
+        out->bytes.clear();
+        *error = path + (r.in_pixels ? ": corrupt or truncated image: " : ": cannot read image: ") +
+                 image_error_line(r.message);
+        return Decoded::failed;
+    }
+    if (r.too_big) {
+        image_within_limits(path, r.width, r.height, r.max_pixels, r.max_side, error);
+        return Decoded::failed;
+    }
+    if (r.needs_oiio) return Decoded::use_oiio;
+    if (r.no_memory) {
+        *error = path + ": out of memory for the pixels of a " + std::to_string(r.width) + "x" +
+                 std::to_string(r.height) + " image";
+        return Decoded::failed;
+    }
+    out->width = int(r.width);
+    out->height = int(r.height);
+    out->channels = r.channels;
+    out->kind = r.kind;
+    return Decoded::ok;
+}
+
+} // namespace
+
 bool load_image_with(const std::string& path, const ImageLoadOptions& options, ImageDecoder decoder, Image* out,
                      std::string* error) {
     struct stat st {};
@@ -187,8 +229,8 @@ bool load_image_with(const std::string& path, const ImageLoadOptions& options, I
     Decoded decoded = Decoded::use_oiio;
     if (decoder == ImageDecoder::automatic) {
         const Format format = sniff(path);
-        if (format == Format::png) decoded = decode_png(path, options.max_pixels, options.max_side, &raw, error);
-        if (format == Format::jpeg) decoded = decode_jpeg(path, options.max_pixels, options.max_side, &raw, error);
+        if (format == Format::png) decoded = decode_file(read_png, path, options, &raw, error);
+        if (format == Format::jpeg) decoded = decode_file(read_jpeg, path, options, &raw, error);
     }
     if (decoded == Decoded::failed) return false;
     if (decoded == Decoded::use_oiio && !decode_with_oiio(path, options, &raw, error)) return false;

@@ -3,93 +3,77 @@
 // OpenImageIO 2.4 applies (palette -> RGB, gray 1/2/4 -> 8 bits, interlace handled, no gamma), so
 // the samples are the same; files with an alpha channel or tRNS go to the plugin, because
 // OpenImageIO premultiplies their colour. libpng reports errors by longjmp(): the frames that call
-// setjmp() are plain C-style functions that hold no object with a destructor.
+// setjmp() are plain C-style functions that hold no object with a destructor. What a read found
+// goes back in a DecodeReport (image_codecs.h); decode_file() (image_load.cpp) makes the messages.
 #include "image_codecs.h"
 
 #include <csetjmp>
 #include <cstdio>
-#include <cstring>
 #include <new>
 #include <png.h>
 
 namespace pl {
 namespace {
 
-enum class PngStage { header, pixels };
-
 struct PngReadJob {
-    FILE* file = nullptr;
-    int64_t max_pixels = 0;
-    int max_side = 0;
-    std::vector<unsigned char>* pixels = nullptr; // filled by grow_pixels (never throws)
+    DecodeReport* report = nullptr;
     png_bytepp rows = nullptr; // here, not a local: it changes after setjmp()
-    // results
     png_uint_32 width = 0, height = 0;
-    int channels = 0, bit_depth = 0;
-    bool needs_oiio = false, too_big = false, no_memory = false;
-    PngStage stage = PngStage::header;
-    char message[256] = {};
+    int bit_depth = 0;
 };
 
 void png_error_to_job(png_structp png, png_const_charp message) {
     auto* job = static_cast<PngReadJob*>(png_get_error_ptr(png));
-    std::snprintf(job->message, sizeof job->message, "%s", message ? message : "libpng error");
+    std::snprintf(job->report->message, sizeof job->report->message, "%s", message ? message : "libpng error");
     png_longjmp(png, 1);
 }
 
 // OpenImageIO silences libpng's warnings too (stderr goes to /dev/null while it decodes).
 void png_warning_ignored(png_structp, png_const_charp) {}
 
-unsigned char* grow_pixels(std::vector<unsigned char>* v, size_t bytes) noexcept {
-    try {
-        v->assign(bytes, 0);
-        return v->data();
-    } catch (const std::bad_alloc&) {
-        return nullptr;
-    }
-}
-
 // Returns true when the job ran to its end (pixels read, or a reason set: needs_oiio, too_big,
-// no_memory); false after a libpng error (job->message, job->stage say which).
-bool run_png_read(PngReadJob* job) {
+// no_memory); false after a libpng error (the report's message and in_pixels say which).
+bool run_png_read(PngReadJob* job, FILE* file) {
+    DecodeReport* r = job->report;
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, job, png_error_to_job, png_warning_ignored);
     if (!png) {
-        std::snprintf(job->message, sizeof job->message, "cannot create a libpng reader");
+        std::snprintf(r->message, sizeof r->message, "cannot create a libpng reader");
         return false;
     }
     png_infop info = png_create_info_struct(png);
     if (!info || setjmp(png_jmpbuf(png))) {
         if (job->rows) png_free(png, job->rows);
         job->rows = nullptr;
-        if (!info) std::snprintf(job->message, sizeof job->message, "cannot create a libpng reader");
+        if (!info) std::snprintf(r->message, sizeof r->message, "cannot create a libpng reader");
         png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); // (sets info to null)
         return false;
     }
     png_set_user_limits(png, 0x7fffffff, 0x7fffffff); // our own limits are checked below
-    png_init_io(png, job->file);
+    png_init_io(png, file);
     png_read_info(png, info);
     int interlace = 0, colour = 0;
     png_get_IHDR(png, info, &job->width, &job->height, &job->bit_depth, &colour, &interlace, nullptr, nullptr);
+    r->width = job->width;
+    r->height = job->height;
     const bool alpha = (colour & PNG_COLOR_MASK_ALPHA) != 0 || png_get_valid(png, info, PNG_INFO_tRNS) != 0;
-    if (int64_t(job->width) > job->max_side || int64_t(job->height) > job->max_side ||
-        int64_t(job->width) * int64_t(job->height) > job->max_pixels) {
-        job->too_big = true; // before the plugin question: a huge file never loads OpenImageIO
+    if (image_over_limits(r->width, r->height, r->max_pixels, r->max_side)) {
+        r->too_big = true; // before the plugin question: a huge file never loads OpenImageIO
     } else if (alpha) {
-        job->needs_oiio = true;
+        r->needs_oiio = true;
     } else {
         if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
         if (colour == PNG_COLOR_TYPE_GRAY && job->bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
         if (job->bit_depth == 16) png_set_swap(png); // host order (little-endian), as OIIO hands them
         png_set_interlace_handling(png);
         png_read_update_info(png, info);
-        job->channels = png_get_channels(png, info);
-        job->bit_depth = png_get_bit_depth(png, info);
+        r->channels = png_get_channels(png, info);
+        r->kind = png_get_bit_depth(png, info) == 16 ? SampleKind::u16 : SampleKind::u8;
         const size_t row_bytes = png_get_rowbytes(png, info);
-        unsigned char* data = grow_pixels(job->pixels, row_bytes * job->height);
+        unsigned char* data = grow_pixels(r->pixels, row_bytes * job->height);
         if (!data) {
-            job->no_memory = true;
+            r->no_memory = true;
         } else {
-            job->stage = PngStage::pixels;
+            r->in_pixels = true;
             job->rows = static_cast<png_bytepp>(png_malloc(png, sizeof(png_bytep) * job->height));
             for (png_uint_32 y = 0; y < job->height; ++y) job->rows[y] = data + size_t(y) * row_bytes;
             png_read_image(png, job->rows); // not png_read_end: OIIO ignores what follows the pixels
@@ -155,40 +139,10 @@ bool run_png_write(PngWriteJob* job) {
 
 } // namespace
 
-Decoded decode_png(const std::string& path, int64_t max_pixels, int max_side, RawImage* out, std::string* error) {
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) {
-        *error = path + ": cannot read image: " + std::strerror(errno);
-        return Decoded::failed;
-    }
+bool read_png(FILE* file, DecodeReport* report) {
     PngReadJob job;
-    job.file = f;
-    job.max_pixels = max_pixels;
-    job.max_side = max_side;
-    job.pixels = &out->bytes;
-    const bool ran = run_png_read(&job);
-    std::fclose(f);
-    if (!ran) {
-        out->bytes.clear();
-        *error = path + (job.stage == PngStage::header ? ": cannot read image: " : ": corrupt or truncated image: ") +
-                 image_error_line(job.message);
-        return Decoded::failed;
-    }
-    if (job.too_big) {
-        image_within_limits(path, job.width, job.height, max_pixels, max_side, error);
-        return Decoded::failed;
-    }
-    if (job.needs_oiio) return Decoded::use_oiio;
-    if (job.no_memory) {
-        *error = path + ": out of memory for the pixels of a " + std::to_string(job.width) + "x" +
-                 std::to_string(job.height) + " image";
-        return Decoded::failed;
-    }
-    out->width = int(job.width);
-    out->height = int(job.height);
-    out->channels = job.channels;
-    out->kind = job.bit_depth == 16 ? SampleKind::u16 : SampleKind::u8;
-    return Decoded::ok;
+    job.report = report;
+    return run_png_read(&job, file);
 }
 
 bool encode_png(int width, int height, int channels, const unsigned char* pixels, std::vector<unsigned char>* png,
