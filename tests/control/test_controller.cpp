@@ -278,7 +278,6 @@ TEST(Controller, BadSettingsAreRejectedByName) {
 }
 
 TEST(Controller, TimeGoingBackwardsIsZeroTime) {
-    SimClock clk;
     Controller c(quiet_settings(), sun_at(0.0, 20.0), 1000000000);
     c.update({}, 1000000000);
     const InputEvent e = turn(1, 0);
