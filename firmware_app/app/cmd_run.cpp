@@ -38,7 +38,13 @@ int run_command(const RunArgs& a) {
     RunOverrides& flags = o.overrides;
     flags.scene = a.scene;
     flags.display_backend = a.display;
-    flags.input_spec = a.input;
+    // --input is read through the backends' key tables now, as the config's [input.*] were:
+    // a bad item is one line before anything opens.
+    std::string why;
+    if (!a.input.empty() && !parse_input_choice(a.input, &flags.input, &why)) {
+        PL_ERROR("input: %s", why.c_str());
+        return exit_failure;
+    }
     flags.trace = a.trace;
     if (!a.size.empty() && !parse_size(a.size, &flags.width, &flags.height)) {
         PL_ERROR("--size '%s': expected WxH", a.size.c_str());

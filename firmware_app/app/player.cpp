@@ -19,6 +19,7 @@
 #include "app/install_paths.h"
 #include "base/log.h"
 #include "control/scene_light.h"
+#include "input/backend_keys.h"
 #include "input/device_list.h"
 #ifdef PANOLIGHT_HAVE_SYSTEMD
 #include <systemd/sd-daemon.h>
@@ -82,19 +83,20 @@ bool inputs_finished(const Inputs& inputs) {
 // the keyboard when a window is there, otherwise no input (the demo runs by itself).
 bool open_inputs(const InputConfig& config, const Display& display, int64_t origin_ns, Inputs* out,
                  std::string* error) {
-    std::string spec = config.spec;
-    if (spec == "auto") {
-        const AutoChoice choice = choose_auto_input(list_input_devices("/", real_device_probe()));
-        PL_INFO("%s", choice.message.c_str());
-        if (!choice.spec.empty()) spec = choice.spec;
+    InputChoice choice = config.choice;
+    if (choice.backend == "auto") {
+        const AutoChoice found = choose_auto_input(list_input_devices("/", real_device_probe()));
+        PL_INFO("%s", found.message.c_str());
+        // The found knob's spec, through the same key tables as --input.
+        if (!found.spec.empty() && !parse_input_choice(found.spec, &choice, error)) return false;
     }
-    if (spec == "none" || (spec == "auto" && std::string(display.name()) != "x11")) return true;
+    if (choice.backend == "none" || (choice.backend == "auto" && std::string(display.name()) != "x11")) return true;
+    if (choice.backend == "auto") choice = bare_input_choice("keyboard");
     InputOptions opts;
     opts.time_origin_ns = origin_ns;
     opts.long_press_ms = config.long_press_ms;
     opts.reopen_interval_ms = config.reopen_interval_ms;
-    opts.grab = config.grab;
-    std::unique_ptr<InputBackend> b = open_input(spec == "auto" ? "keyboard" : spec, opts, error);
+    std::unique_ptr<InputBackend> b = open_input(choice, opts, error);
     if (!b) return false;
     out->push_back(std::move(b));
     return true;
@@ -103,8 +105,8 @@ bool open_inputs(const InputConfig& config, const Display& display, int64_t orig
 // An input error in the shape of every config message: "FILE:LINE: key 'input.hid.path': ..."
 // when the spec came from the config file, "input: ..." when it came from --input.
 std::string input_error(const Config& config, const std::string& error) {
-    if (config.path.empty() || config.input.spec_key.empty()) return "input: " + error;
-    return toml_key_where(config.path, config.input.spec_key) + ": " + error;
+    if (config.path.empty() || config.input.choice_key.empty()) return "input: " + error;
+    return toml_key_where(config.path, config.input.choice_key) + ": " + error;
 }
 
 bool load_scene_for_run(const Config& config, Scene* scene) {
@@ -491,7 +493,7 @@ void Player::reopen_inputs(ReloadPlan* plan, int64_t now) {
         Inputs old;
         if (open_inputs(config_.input, *display_, now, &old, &error_)) {
             inputs_ = std::move(old);
-            PL_WARN("input: keeping %s", config_.input.spec.c_str());
+            PL_WARN("input: keeping %s", input_spec_string(config_.input.choice).c_str());
         } else {
             PL_ERROR("%s", input_error(config_, error_).c_str());
             PL_WARN("input: none until the next reload (the demo runs)");

@@ -144,11 +144,11 @@ void read_input(TomlCheck& r, const toml::table& root, Config* c) {
         if (!ok) {
             r.error(in->get("spec")->source(), p + "spec",
                     "must be auto, keyboard, gpio:..., hid:..., evdev:... or mock:FILE, got \"" + spec + "\"");
-        } else if (spec != "auto" && !parse_input_choice(spec, &choice, &why)) {
+        } else if (!parse_input_choice(spec, &choice, &why)) {
             r.error(in->get("spec")->source(), p + "spec", why);
         } else {
-            c->input.spec = spec;
-            c->input.spec_key = p + "spec";
+            c->input.choice = choice;
+            c->input.choice_key = p + "spec";
             const size_t dev = spec.find("/dev/");
             if (dev != std::string::npos)
                 warn_missing_device(r, *in, p + "spec", "spec", spec.substr(dev, spec.find(',', dev) - dev));
@@ -169,9 +169,8 @@ void read_input(TomlCheck& r, const toml::table& root, Config* c) {
         const toml::table* t = (*in)[table.backend].as_table(); // a non-table was reported above
         InputChoice choice;
         if (!t || !read_backend(r, *t, table, &choice) || backend != table.backend) continue;
-        c->input.spec = input_spec_string(choice);
-        c->input.spec_key = device_key(*t, table);
-        if (backend == "evdev") c->input.grab = choice.evdev.grab;
+        c->input.choice = choice;
+        c->input.choice_key = device_key(*t, table);
     }
     struct Named { const char* name; const toml::table* t; };
     for (Named n : {Named{"gpio", gpio}, Named{"hid", hid}, Named{"evdev", evdev}, Named{"mock", mock}}) {
@@ -183,8 +182,8 @@ void read_input(TomlCheck& r, const toml::table& root, Config* c) {
                    std::string("ignored: input.backend is \"") + backend + "\", not \"" + n.name + "\"");
     }
     if (!has_spec && (backend == "auto" || backend == "keyboard")) {
-        c->input.spec = backend;
-        c->input.spec_key = has_backend ? p + "backend" : "";
+        c->input.choice = bare_input_choice(backend);
+        c->input.choice_key = has_backend ? p + "backend" : "";
     }
 }
 

@@ -8,9 +8,9 @@ namespace pl {
 void apply_overrides(const RunOverrides& f, Config* c) {
     if (!f.scene.empty()) c->scene = f.scene;
     if (!f.display_backend.empty()) c->display.backend = f.display_backend;
-    if (!f.input_spec.empty()) {
-        c->input.spec = f.input_spec;
-        c->input.spec_key.clear(); // no longer a key of the file
+    if (!f.input.backend.empty()) {
+        c->input.choice = f.input;
+        c->input.choice_key.clear(); // no longer a key of the file
     }
     if (f.width > 0 && f.height > 0) {
         c->display.width = f.width;

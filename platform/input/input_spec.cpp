@@ -123,13 +123,13 @@ bool parse_kind(const char* kind, const InputSpec& spec, InputChoice* out, std::
 bool parse_input_choice(const std::string& spec_text, InputChoice* out, std::string* error) {
     InputSpec spec;
     if (!parse_input_spec(spec_text, &spec, error)) return false;
-    if (spec.kind == "keyboard") {
+    // keyboard, and the run loop's words: auto (the one knob found) and none (no input).
+    if (spec.kind == "keyboard" || spec.kind == "auto" || spec.kind == "none") {
         if (!spec.arg.empty() || !spec.params.empty()) {
-            *error = "input spec '" + spec_text + "': keyboard takes no options";
+            *error = "input spec '" + spec_text + "': " + spec.kind + " takes no options";
             return false;
         }
-        *out = InputChoice{};
-        out->backend = "keyboard";
+        *out = bare_input_choice(spec.kind);
         return true;
     }
     const BackendTable* table = find_backend_table(spec.kind);

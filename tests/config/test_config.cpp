@@ -35,7 +35,7 @@ TEST(Config, DefaultConfigLoadsClean) {
     EXPECT_TRUE(warnings.empty()) << joined(warnings);
     // It states the documented defaults.
     const ControlSettings d;
-    EXPECT_EQ(c.input.spec, "auto");
+    EXPECT_EQ(input_spec_string(c.input.choice), "auto");
     EXPECT_EQ(c.display.backend, "auto");
     EXPECT_DOUBLE_EQ(c.control.degrees_per_detent, d.degrees_per_detent);
     EXPECT_DOUBLE_EQ(c.control.idle_timeout_s, 60.0);
@@ -211,7 +211,7 @@ sw_active = "low"
 reverse = true
 )");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec,
+    EXPECT_EQ(input_spec_string(r.config.input.choice),
               "gpio:chip=pinctrl-bcm2711,a=17,b=GPIO27,sw=22,steps=2,rest=00,debounce_us=1500,reverse=1");
     EXPECT_EQ(r.config.input.long_press_ms, 600);
     EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
@@ -220,22 +220,22 @@ reverse = true
 TEST(Config, HidEvdevAndMockTablesBecomeSpecs) {
     Result r = parse("[input]\nbackend = \"hid\"\n[input.hid]\nvid = 0x0b33\npid = 0x0020\n");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, "hid:vid=0x0b33,pid=0x0020");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "hid:vid=0x0b33,pid=0x0020");
     r = parse("[input]\nbackend = \"hid\"\n[input.hid]\nusage = \"radial\"\nper_detent = 10\n");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, "hid:usage=radial,per_detent=10");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "hid:usage=radial,per_detent=10");
     r = parse("[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"PowerMate\"\ngrab = false\n");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, "evdev:name=PowerMate,grab=0");
-    EXPECT_FALSE(r.config.input.grab);
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "evdev:name=PowerMate,grab=0");
+    EXPECT_FALSE(r.config.input.choice.evdev.grab);
     // A relative mock script is found next to the config file.
     r = parse("[input]\nbackend = \"mock\"\n[input.mock]\nfile = \"bad.toml\"\n",
               std::string(PANOLIGHT_CONFIG_TEST_DIR) + "/x.toml");
     ASSERT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, std::string("mock:") + PANOLIGHT_CONFIG_TEST_DIR + "/bad.toml");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), std::string("mock:") + PANOLIGHT_CONFIG_TEST_DIR + "/bad.toml");
     r = parse("[input]\nspec = \"keyboard\"\n");
     ASSERT_TRUE(r.ok);
-    EXPECT_EQ(r.config.input.spec, "keyboard");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "keyboard");
 }
 
 TEST(Config, MissingDevicePathsAreWarningsNotErrors) {
@@ -245,8 +245,8 @@ TEST(Config, MissingDevicePathsAreWarningsNotErrors) {
     // No "warning:" word in the text: the printer's PL_WARN adds it (once).
     EXPECT_EQ(r.warnings[0], "/etc/panolight/t.toml:4: key 'input.hid.path': /dev/hidraw99 does not exist "
                              "now (the run loop reports it when it opens the device)");
-    EXPECT_EQ(r.config.input.spec, "hid:path=/dev/hidraw99");
-    EXPECT_EQ(r.config.input.spec_key, "input.hid.path");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "hid:path=/dev/hidraw99");
+    EXPECT_EQ(r.config.input.choice_key, "input.hid.path");
     const Result s = parse("[input]\nspec = \"evdev:/dev/input/event77\"\n");
     EXPECT_TRUE(s.ok);
     EXPECT_EQ(s.warnings.size(), 1u);
@@ -255,7 +255,7 @@ TEST(Config, MissingDevicePathsAreWarningsNotErrors) {
 TEST(Config, AnUnusedInputTableIsAWarning) {
     const Result r = parse("[input]\nbackend = \"keyboard\"\n[input.gpio]\nchip = \"c\"\na = 1\nb = 2\n");
     EXPECT_TRUE(r.ok) << joined(r.errors);
-    EXPECT_EQ(r.config.input.spec, "keyboard");
+    EXPECT_EQ(input_spec_string(r.config.input.choice), "keyboard");
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_NE(r.warnings[0].find("t.toml:3: key 'input.gpio': ignored"), std::string::npos) << r.warnings[0];
 }
@@ -263,16 +263,16 @@ TEST(Config, AnUnusedInputTableIsAWarning) {
 // Every input table records the key that names its device, so `run` can say where a missing
 // device was named; the key's line is found again from the file.
 TEST(Config, TheSpecRemembersTheKeyThatNamedTheDevice) {
-    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\ndevice = \"/dev/input/x\"\n").config.input.spec_key,
+    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\ndevice = \"/dev/input/x\"\n").config.input.choice_key,
               "input.evdev.device");
-    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"PowerMate\"\n").config.input.spec_key,
+    EXPECT_EQ(parse("[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"PowerMate\"\n").config.input.choice_key,
               "input.evdev.name");
-    EXPECT_EQ(parse("[input]\nbackend = \"gpio\"\n[input.gpio]\nchip = \"c\"\na = 1\nb = 2\n").config.input.spec_key,
+    EXPECT_EQ(parse("[input]\nbackend = \"gpio\"\n[input.gpio]\nchip = \"c\"\na = 1\nb = 2\n").config.input.choice_key,
               "input.gpio.chip");
-    EXPECT_EQ(parse("[input]\nbackend = \"hid\"\n[input.hid]\nvid = 0x077d\n").config.input.spec_key,
+    EXPECT_EQ(parse("[input]\nbackend = \"hid\"\n[input.hid]\nvid = 0x077d\n").config.input.choice_key,
               "input.hid.vid");
-    EXPECT_EQ(parse("[input]\nspec = \"keyboard\"\n").config.input.spec_key, "input.spec");
-    EXPECT_EQ(parse("").config.input.spec_key, "");
+    EXPECT_EQ(parse("[input]\nspec = \"keyboard\"\n").config.input.choice_key, "input.spec");
+    EXPECT_EQ(parse("").config.input.choice_key, "");
 
     const std::string bad = std::string(PANOLIGHT_CONFIG_TEST_DIR) + "/bad.toml";
     EXPECT_EQ(toml_key_where(bad, "display.width"), bad + ":5: key 'display.width'");

@@ -87,12 +87,15 @@ TEST(InputKeys, EveryKeyIsTakenByTheSpecStringAndTheConfigFileAlike) {
             const std::string toml = toml_of(table, given);
             ASSERT_TRUE(parse_config(toml, scratch_dir() + "/t.toml", &c, &errors, &warnings))
                 << toml << joined(errors);
-            // The config's spec is written from its typed settings; it reads back to the same
-            // settings the spec string gave.
-            InputChoice from_config;
-            ASSERT_TRUE(parse_input_choice(c.input.spec, &from_config, &e)) << c.input.spec << ": " << e;
-            EXPECT_EQ(from_config, from_spec) << spec << " vs " << c.input.spec;
-            EXPECT_EQ(input_spec_string(from_spec), c.input.spec);
+            // The config carries the typed choice: the table gives the very settings the spec
+            // string gave, and so does the same spec given whole as input.spec.
+            EXPECT_EQ(c.input.choice, from_spec) << spec << " vs " << input_spec_string(c.input.choice);
+            EXPECT_EQ(input_spec_string(c.input.choice), input_spec_string(from_spec));
+            Config whole;
+            const std::string spec_toml = "[input]\nspec = \"" + spec + "\"\n";
+            ASSERT_TRUE(parse_config(spec_toml, scratch_dir() + "/t.toml", &whole, &errors, &warnings))
+                << spec_toml << joined(errors);
+            EXPECT_EQ(whole.input.choice, from_spec) << spec;
 
             // The key does something: without it the settings differ (each example is not the default).
             std::map<std::string, std::string> base = required_besides(table.backend, key.name);
@@ -135,11 +138,9 @@ TEST(InputKeys, BiasWorksInTheGpioTable) {
     ASSERT_TRUE(parse_config("[input]\nbackend = \"gpio\"\n[input.gpio]\nchip = \"c\"\na = 17\nb = 27\nbias = \"pull-up\"\n",
                              "/k/t.toml", &c, &errors, &warnings))
         << joined(errors);
-    EXPECT_EQ(c.input.spec, "gpio:chip=c,a=17,b=27,bias=pull-up");
-    InputChoice choice;
-    std::string e;
-    ASSERT_TRUE(parse_input_choice(c.input.spec, &choice, &e)) << e;
-    EXPECT_EQ(choice.gpio.bias, GpioBias::pull_up);
+    EXPECT_EQ(c.input.choice.backend, "gpio");
+    EXPECT_EQ(c.input.choice.gpio.bias, GpioBias::pull_up);
+    EXPECT_EQ(input_spec_string(c.input.choice), "gpio:chip=c,a=17,b=27,bias=pull-up");
     EXPECT_TRUE(warnings.empty()) << joined(warnings);
 }
 

@@ -198,5 +198,40 @@ TEST(ReloadPlan, ABadFileKeepsEverythingAndStillRereadsTheScene) {
     EXPECT_EQ(p.config.log.trace, running.log.trace);
 }
 
+// The config carries the typed choice: one backend key changed in its table reopens the input,
+// and the same settings written as input.spec are the same choice (only the key that named it,
+// kept for messages, differs).
+TEST(ReloadPlan, ATypedBackendKeyAloneReopensTheInput) {
+    const std::string evdev = "[input]\nbackend = \"evdev\"\n[input.evdev]\nname = \"Knob\"\n";
+    const Config running = parse(evdev);
+    const Config fresh = parse(evdev + "grab = false\n");
+    ASSERT_FALSE(fresh.input.choice.evdev.grab);
+    const ReloadPlan p = plan_reload(running, &fresh);
+    EXPECT_TRUE(p.reopen_inputs);
+    EXPECT_FALSE(p.rebuild_controller);
+    EXPECT_FALSE(p.config.input.choice.evdev.grab);
+
+    const Config whole = parse("[input]\nspec = \"evdev:name=Knob,grab=0\"\n");
+    EXPECT_EQ(whole.input.choice, fresh.input.choice);
+    EXPECT_EQ(whole.input.choice_key, "input.spec");
+    EXPECT_EQ(fresh.input.choice_key, "input.evdev.name");
+}
+
+// --input is put over the file as a typed choice on every load, so a reload that changes only the
+// file's input keeps the flag's input open.
+TEST(ReloadPlan, TheInputFlagWinsOverTheFileAndKeepsTheInputOpen) {
+    RunOverrides flags;
+    std::string e;
+    ASSERT_TRUE(parse_input_choice("gpio:chip=c,a=1,b=2,steps=2", &flags.input, &e)) << e;
+    const Config running = parse(booth(), flags);
+    const Config fresh = parse(booth("", "width = 64\nheight = 48\n", "t1.jsonl", "b.txt"), flags);
+    EXPECT_EQ(running.input.choice.backend, "gpio");
+    EXPECT_EQ(running.input.choice.gpio.encoder.quadrature.edges_per_detent, 2);
+    EXPECT_EQ(running.input.choice_key, ""); // not a key of the file: errors say "input: ..."
+    const ReloadPlan p = plan_reload(running, &fresh);
+    expect_nothing_but_the_scene(p);
+    EXPECT_EQ(p.config.input.choice, flags.input);
+}
+
 } // namespace
 } // namespace pl

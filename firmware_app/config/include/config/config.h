@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 #include "control/controller.h"
+#include "input/backend_keys.h"
 
 namespace pl {
 
@@ -18,21 +19,18 @@ struct DisplayConfig {
 };
 
 struct InputConfig {
-    // The backend spec `panolight run --input` takes (docs/input.md): auto | keyboard |
-    // mock:FILE | gpio:chip=...,a=...,b=...[,sw=...][,steps=...] | hid:... | evdev:... . Either
-    // given whole as `input.spec`, or the canonical spec (input_spec_string) of the typed settings
-    // read from the [input.gpio] / [input.hid] / [input.evdev] / [input.mock] table that
-    // `input.backend` names. Both are read through the same key tables (input/backend_keys.h).
-    // A string because `run --input` replaces it and the run loop opens it (open_input).
-    std::string spec = "auto";
-    // The config key the spec came from ("input.hid.path", "input.spec", ...), so that the run
+    // Which backend and its typed settings (input/backend_keys.h): "auto" (the one knob found),
+    // "keyboard", or gpio/hid/evdev/mock with their GpioConfig/HidConfig/EvdevConfig/file. Read
+    // from the [input.gpio] / [input.hid] / [input.evdev] / [input.mock] table that
+    // `input.backend` names, or from the spec string `input.spec` (or `run --input`), both through
+    // the same key table per backend, so the two give equal choices (tests/config/test_input_keys.cpp).
+    InputChoice choice = bare_input_choice("auto");
+    // The config key the choice came from ("input.hid.path", "input.spec", ...), so that the run
     // loop's "no such device" names the file and key; "" when it is the default or --input.
-    std::string spec_key;
+    std::string choice_key;
     // InputOptions (input/input.h) for every backend.
     int long_press_ms = 800;       // a press held this long also sends long_press
     int reopen_interval_ms = 250;  // a lost device is looked for this often
-    bool grab = true;              // evdev: EVIOCGRAB so nothing else reacts to the knob (input.evdev.grab;
-                                   // the spec carries it too, as grab=0)
     bool operator==(const InputConfig&) const = default; // a reload reopens the input when any differs
 };
 

@@ -12,12 +12,13 @@ namespace pl {
 // The command-line flags that override the config file; kept so that a reload (SIGHUP) applies
 // them again over the fresh file. Empty / false = not given.
 struct RunOverrides {
-    std::string scene, display_backend, input_spec, trace;
+    std::string scene, display_backend, trace;
+    InputChoice input;             // --input, read through the key tables (backend "" = not given)
     int width = 0, height = 0;     // --size (0 = not given)
     bool fullscreen = false, demo = false;
 };
 
-// Puts the flags over a loaded config (`input.spec_key` is cleared when --input replaces the spec).
+// Puts the flags over a loaded config (`input.choice_key` is cleared when --input replaces the choice).
 void apply_overrides(const RunOverrides& flags, Config* config);
 
 struct ReloadPlan {

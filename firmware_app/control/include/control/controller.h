@@ -31,7 +31,7 @@ const char* demo_sun_name(DemoSun d); // "auto", "real", "showcase"
 bool parse_demo_sun(const std::string& name, DemoSun* out);
 
 // Everything the controller is tuned by. The config file's [knob], [demo] and [location]
-// tables fill it (app/config.h); the defaults here are the documented defaults.
+// tables fill it (config/config.h); the defaults here are the documented defaults.
 struct ControlSettings {
     // Knob mapping.
     KnobAxis start_axis = KnobAxis::azimuth;

@@ -2,7 +2,8 @@
 // the kind of value it takes with its range or choices, the field it sets and its doc line. Both
 // readers of backend settings go through these tables: the `--input` spec string
 // (parse_input_choice, input_spec.cpp) and the config file's [input.gpio] / [input.hid] /
-// [input.evdev] / [input.mock] tables (app/config.cpp). So a key is accepted, checked and
+// [input.evdev] / [input.mock] tables (config/config.cpp), which the config carries as the
+// InputChoice below (InputConfig::choice). So a key is accepted, checked and
 // described the same way in both, and a key added here is added to both. docs/input.md's key
 // table is this table printed (tests/input/test_backend_keys.cpp checks that it is).
 #pragma once
@@ -11,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "input/backend_config.h"
 
@@ -36,13 +38,20 @@ struct KeyValue {
 
 // One backend and its typed settings: what a spec string or a config table names.
 struct InputChoice {
-    std::string backend; // "gpio", "hid", "evdev", "mock", "keyboard"
+    std::string backend; // "gpio", "hid", "evdev", "mock", "keyboard"; the run loop's "auto", "none"
     GpioConfig gpio;
     HidConfig hid;
     EvdevConfig evdev;
     std::string mock_file;
     bool operator==(const InputChoice&) const = default;
 };
+
+// The choice of a backend that takes no keys ("keyboard", "auto", "none"), all else at defaults.
+inline InputChoice bare_input_choice(std::string backend) {
+    InputChoice c;
+    c.backend = std::move(backend);
+    return c;
+}
 
 struct BackendKey {
     const char* name;
@@ -91,7 +100,8 @@ bool key_value_from_text(const BackendKey& key, const std::string& text, KeyValu
 // The canonical spec string of a choice, from the tables: "gpio:chip=c,a=1,b=2,steps=2" (only the
 // keys that differ from the defaults). parse_input_choice() of it gives `choice` back.
 std::string input_spec_string(const InputChoice& choice);
-// Parses a whole spec string through the tables. Errors name the item:
+// Parses a whole spec string through the tables ("keyboard", "auto" and "none" take no keys).
+// Errors name the item:
 // "gpio spec: key 'steps': '3' must be 4, 2 or 1 (edges per detent)".
 bool parse_input_choice(const std::string& spec, InputChoice* out, std::string* error);
 // Opens the backend a choice names (open_input(spec) is parse_input_choice + this).
