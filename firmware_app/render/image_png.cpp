@@ -22,9 +22,11 @@ struct PngReadJob {
     int bit_depth = 0;
 };
 
-void png_error_to_job(png_structp png, png_const_charp message) {
-    auto* job = static_cast<PngReadJob*>(png_get_error_ptr(png));
-    std::snprintf(job->report->message, sizeof job->report->message, "%s", message ? message : "libpng error");
+// libpng's errors, reading or writing: the text goes into the message buffer given to libpng as
+// its error pointer (kPngMessageBytes long), then back to the setjmp().
+constexpr size_t kPngMessageBytes = sizeof(DecodeReport::message);
+void png_error_to_buffer(png_structp png, png_const_charp message) {
+    std::snprintf(static_cast<char*>(png_get_error_ptr(png)), kPngMessageBytes, "%s", message ? message : "libpng error");
     png_longjmp(png, 1);
 }
 
@@ -35,7 +37,7 @@ void png_warning_ignored(png_structp, png_const_charp) {}
 // no_memory); false after a libpng error (the report's message and in_pixels say which).
 bool run_png_read(PngReadJob* job, FILE* file) {
     DecodeReport* r = job->report;
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, job, png_error_to_job, png_warning_ignored);
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, r->message, png_error_to_buffer, png_warning_ignored);
     if (!png) {
         std::snprintf(r->message, sizeof r->message, "cannot create a libpng reader");
         return false;
@@ -90,7 +92,7 @@ struct PngWriteJob {
     const unsigned char* pixels = nullptr;
     std::vector<unsigned char>* out = nullptr;
     bool no_memory = false;
-    char message[256] = {};
+    char message[kPngMessageBytes] = {};
 };
 
 void png_write_to_vector(png_structp png, png_bytep data, png_size_t length) {
@@ -105,14 +107,8 @@ void png_write_to_vector(png_structp png, png_bytep data, png_size_t length) {
 
 void png_flush_nothing(png_structp) {}
 
-void png_write_error_to_job(png_structp png, png_const_charp message) {
-    auto* job = static_cast<PngWriteJob*>(png_get_error_ptr(png));
-    std::snprintf(job->message, sizeof job->message, "%s", message ? message : "libpng error");
-    png_longjmp(png, 1);
-}
-
 bool run_png_write(PngWriteJob* job) {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, job, png_write_error_to_job, png_warning_ignored);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, job->message, png_error_to_buffer, png_warning_ignored);
     if (!png) {
         std::snprintf(job->message, sizeof job->message, "cannot create a libpng writer");
         return false;

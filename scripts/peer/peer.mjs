@@ -162,6 +162,7 @@ function startServer(imagePath) {
     '/pannellum.html': path.join(here, 'page.html'),
     '/marzipano.html': path.join(here, 'marzipano.html'),
     '/peer_page.js': path.join(here, 'peer_page.js'), // what both pages share
+    '/peer_page.css': path.join(here, 'peer_page.css'),
     '/pannellum/pannellum.js': path.join(modules, 'pannellum', 'build', 'pannellum.js'),
     '/pannellum/pannellum.css': path.join(modules, 'pannellum', 'build', 'pannellum.css'),
     '/marzipano/marzipano.js': path.join(modules, 'marzipano', 'dist', 'marzipano.js'),

@@ -1,11 +1,14 @@
 // peer_page.js: what both kiosk pages (page.html: Pannellum, marzipano.html: Marzipano) hand to
-// peer.mjs, so that the two viewers are measured by the same code: the clock, window.peer,
+// peer.mjs, so that the two viewers are measured by the same code: the clock, the query, window.peer,
 // window.peerLoaded() (a viewer's "image drawn" moment) and window.peerGlInfo(). Each page adds
 // only its viewer and its window.peerRotate().
 'use strict';
 
 // Epoch milliseconds, the same clock as the driver's performance.timeOrigin + performance.now().
 function epochMs() { return performance.timeOrigin + performance.now(); }
+
+// The page's query (?hfov=, ?vfov=, ?width=), for the viewer the page sets up.
+const params = new URLSearchParams(location.search);
 
 window.peer = { script_at: epochMs(), load_at: null, first_frame_at: null, error: null };
 
