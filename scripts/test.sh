@@ -4,7 +4,8 @@
 #      lane and the POV-Ray truth check included;
 #   2. the `asan` preset (ASan + UBSan): the suite again, without the hwsim and fuzz lanes;
 #   3. the `tsan` preset (ThreadSanitizer): the same suite as asan;
-#   4. the `fuzz` preset (clang + libFuzzer): each fuzz target 60 s on its corpus, and its regressions.
+#   4. the `fuzz` preset (clang + libFuzzer, -Werror): the whole tree; each fuzz target 60 s on its
+#      corpus, its regressions, and the unit tests of this clang build.
 # Usage: scripts/test.sh [--quick]   (--quick: the default build only)
 # Each stage prints its seconds, and the summary at the end lists them (docs/ci.md).
 set -euo pipefail
@@ -84,10 +85,13 @@ if [ "$quick" = 0 ]; then
   stage_done "tsan tests"
   echo "== fuzz build"
   cmake --preset fuzz
-  cmake --build --preset fuzz -j"$jobs" --target fuzzers
+  # The whole tree too, not only the fuzzers: clang's -Werror build of everything (issue 13: any
+  # build type builds on GCC 12 and on clang), and its unit tests below.
+  cmake --build --preset fuzz -j"$jobs" --target all fuzzers
   stage_done "fuzz build"
   echo "== ccache so far: $(ccache_line)"
   run_tests fuzz build-fuzz || status=1
+  ctest --test-dir build-fuzz -L unit -j"$jobs" --output-on-failure || status=1
   stage_done "fuzz tests"
 fi
 echo "== times (total $(( $(date +%s) - t0 )) s): ${times[*]/%/;}"
