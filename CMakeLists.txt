@@ -42,6 +42,11 @@ target_compile_options(pl_warnings INTERFACE
 if(PANOLIGHT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 with ASan at -O1 reports a false -Wmaybe-uninitialized inside libstdc++'s std::regex
+  # (its std::function states, tests/content/test_brick_room.cpp): the instrumentation hides the
+  # initialisation from the flow analysis, as GCC's manual warns for the sanitizers. The default
+  # (Release) build keeps the warning, so only this build drops it.
+  target_compile_options(pl_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 if(PANOLIGHT_TSAN)
   if(PANOLIGHT_SANITIZE)
