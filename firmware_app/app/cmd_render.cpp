@@ -1,17 +1,21 @@
 // cmd_render.cpp: `panolight render` draws one view of a panorama (or a scene, with its light
 // patch) through the real GLES path, headless or in an X11 window, and writes it as a PNG.
 //   panolight render (--scene FILE | --image FILE --projection cylindrical|equirectangular
-//                     [--top T --bottom B]) --view YAW,PITCH,FOV --size WxH --out FILE.png
+//                     [--top T --bottom B]) (--view YAW,PITCH,FOV --out FILE.png | --views LIST) --size WxH
 //                    [--sun AZ,EL | --point X,Y,Z] [--method ...] [--display headless|x11] [--overlay]
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 #include "app/command.h"
 #include "config/config.h" // error_at_key
 #include "base/log.h"
 #include "display/display.h"
+
 #include "geometry/overlay.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -28,7 +32,58 @@ struct RenderArgs {
     bool no_light = false, sun_disc = false;
     bool overlay = false; // --overlay: the model's lines over the view
     std::string lightmap_size;
+    std::string views; // --views FILE: many views in one start (one GL context, one upload)
 };
+
+struct ViewJob {
+    Camera camera;
+    std::string out;
+};
+
+// --views FILE: a line "YAW,PITCH,FOV OUT.png" per view; blank lines and '#' comments skipped.
+// A batch pays the process start, the EGL context, the shader compiles and the panorama upload
+// once: tests/sim/check_showcase.py draws 60 unlit views a run, which cost 60 starts before.
+bool read_view_jobs(const std::string& path, std::vector<ViewJob>* jobs, std::string* error) {
+    std::ifstream in(path);
+    if (!in) {
+        *error = path + ": cannot read the view list";
+        return false;
+    }
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+        std::istringstream words(line);
+        std::string view, out, extra;
+        if (!(words >> view) || view[0] == '#') continue;
+        double v[3];
+        if (!(words >> out) || (words >> extra) || !parse_doubles(view, 3, v)) {
+            *error = path + ":" + std::to_string(n) + ": expected YAW,PITCH,FOV OUT.png, got '" + line + "'";
+            return false;
+        }
+        jobs->push_back({Camera{v[0], v[1], v[2]}, out});
+    }
+    if (jobs->empty()) *error = path + ": no views";
+    return !jobs->empty();
+}
+
+// Draws one view and writes its PNG; the renderer holds the panorama and the light.
+bool render_view(PanoramaRenderer& renderer, Display& display, const Scene& scene, bool has_scene, bool overlay,
+                 int w, int h, const ViewJob& job, std::string* error) {
+    const Camera cam = renderer.clamp(job.camera, w, h);
+    if (const std::string note = describe_view_clamp(job.camera, cam); !note.empty())
+        PL_INFO("render: --view clamped to the panorama's vertical extent: %s", note.c_str());
+    std::vector<unsigned char> rgba;
+    if (!renderer.draw(display.framebuffer(), w, h, cam, error) || !read_framebuffer_rgba(display, &rgba, error) ||
+        !display.present(error))
+        return false;
+    if (overlay) {
+        const CameraRays rays = camera_rays(cam, double(w) / double(h));
+        draw_overlay(overlay_view_lines(scene, {rays.forward, rays.right, rays.up}, w, h, has_scene), w, h, 1.5, &rgba);
+    }
+    if (!save_png(job.out, w, h, 4, rgba.data(), error)) return false;
+    PL_INFO("render: wrote %s (%dx%d, %s, %d tile(s) drawn)", job.out.c_str(), w, h, display.name(),
+            renderer.tiles_drawn());
+    return true;
+}
 
 // Every message has the shape of run's: "panolight: error: ..." through pl_log.
 int usage(const std::string& msg) {
@@ -38,8 +93,16 @@ int usage(const std::string& msg) {
 
 int run_render(const RenderArgs& a) {
     if (a.scene.empty() && a.image.empty()) return usage("give --scene FILE or --image FILE");
-    double view[3];
-    if (!parse_doubles(a.view, 3, view)) return usage("--view '" + a.view + "': expected YAW,PITCH,FOV in degrees");
+    std::vector<ViewJob> jobs;
+    std::string error;
+    if (!a.views.empty()) {
+        if (!read_view_jobs(a.views, &jobs, &error)) return usage(error);
+    } else {
+        double view[3];
+        if (a.view.empty() || a.out.empty()) return usage("give --view and --out, or --views FILE");
+        if (!parse_doubles(a.view, 3, view)) return usage("--view '" + a.view + "': expected YAW,PITCH,FOV in degrees");
+        jobs.push_back({Camera{view[0], view[1], view[2]}, a.out});
+    }
     int w = 0, h = 0;
     if (!parse_size(a.size, &w, &h)) return usage("--size '" + a.size + "': expected WxH");
 
@@ -57,7 +120,6 @@ int run_render(const RenderArgs& a) {
         return usage("--lightmap-size '" + a.lightmap_size + "': expected WxH");
 
     Scene scene;
-    std::string error;
     if (!a.scene.empty()) {
         if (!load_scene(a.scene, &scene, &error)) {
             PL_ERROR("%s", error.c_str());
@@ -112,26 +174,12 @@ int run_render(const RenderArgs& a) {
     if (ok && !a.scene.empty() && !(ok = renderer.load_scene(scene, &error)))
         error = error_at_key(scene.path, "panorama.image", scene.panorama.image, error); // name the scene's key
     if (ok) ok = renderer.set_light(light, &error);
-    const Camera asked{view[0], view[1], view[2]};
-    const Camera cam = renderer.clamp(asked, w, h);
-    if (const std::string note = describe_view_clamp(asked, cam); ok && !note.empty())
-        PL_INFO("render: --view clamped to the panorama's vertical extent: %s", note.c_str());
-    if (ok) ok = renderer.draw(display->framebuffer(), w, h, cam, &error);
-    std::vector<unsigned char> rgba;
-    if (ok) ok = read_framebuffer_rgba(*display, &rgba, &error);
-    if (ok) ok = display->present(&error);
-    if (ok && a.overlay) {
-        const CameraRays rays = camera_rays(cam, double(w) / double(h));
-        draw_overlay(overlay_view_lines(scene, {rays.forward, rays.right, rays.up}, w, h, !a.scene.empty()), w, h, 1.5,
-                     &rgba);
-    }
-    if (ok) ok = save_png(a.out, w, h, 4, rgba.data(), &error);
+    for (size_t i = 0; ok && i < jobs.size(); ++i)
+        ok = render_view(renderer, *display, scene, !a.scene.empty(), a.overlay, w, h, jobs[i], &error);
     if (!ok) {
         PL_ERROR("%s", error.c_str());
         return exit_failure;
     }
-    PL_INFO("render: wrote %s (%dx%d, %s, %d tile(s) drawn)", a.out.c_str(), w, h, display->name(),
-            renderer.tiles_drawn());
     return exit_ok;
 }
 
@@ -142,9 +190,11 @@ CommandRun setup_render(CLI::App& sub) {
     auto* projection = sub.add_option("--projection", a->projection, "With --image: cylindrical or equirectangular");
     auto* top = sub.add_option("--top", a->top, "With --image, cylindrical: y/sqrt(x^2+z^2) at the top edge (1.5)");
     auto* bottom = sub.add_option("--bottom", a->bottom, "With --image, cylindrical: ... at the bottom edge (-1.5)");
-    sub.add_option("--view", a->view, "YAW,PITCH,FOV in degrees (azimuth of the centre, up, vertical fov)")->required();
+    auto* view = sub.add_option("--view", a->view, "YAW,PITCH,FOV in degrees (azimuth of the centre, up, vertical fov)");
     sub.add_option("--size", a->size, "Output WxH")->required();
-    sub.add_option("--out", a->out, "Output PNG")->required();
+    auto* out = sub.add_option("--out", a->out, "Output PNG");
+    auto* views = sub.add_option("--views", a->views,
+                                 "Many views in one start: a file with a line 'YAW,PITCH,FOV OUT.png' per view");
     auto* sun = sub.add_option("--sun", a->sun, "AZ,EL: a sun instead of the scene's light");
     auto* point = sub.add_option("--point", a->point, "X,Y,Z: a point light instead of the scene's light");
     auto* no_light = sub.add_flag("--no-light", a->no_light, "With --scene: the photo only, no light patch");
@@ -170,6 +220,8 @@ CommandRun setup_render(CLI::App& sub) {
     for (CLI::Option* edge : {top, bottom})
         forbid_together(edge, projection, "--top and --bottom bound a cylindrical image; equirectangular spans +-90 deg",
                         [a] { return a->projection == "equirectangular"; });
+    forbid_together(views, view, "--views names each view");
+    forbid_together(views, out, "--views names each output");
     forbid_together(sun, point, "one light at a time");
     for (CLI::Option* light : {sun, point}) {
         forbid_together(light, no_light, "--no-light draws no light patch");

@@ -7,7 +7,8 @@ add_test(NAME cli.unknown_command COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DI
 add_test(NAME cli.contradictions COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/contradictions contradictions)
 set_tests_properties(cli.unknown_command cli.contradictions PROPERTIES LABELS unit TIMEOUT 600)
 add_test(NAME cli.flags_anywhere COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/flags flags)
-set_tests_properties(cli.flags_anywhere PROPERTIES LABELS gl TIMEOUT 300)
+add_test(NAME cli.render_views COMMAND ${cli_check} ${CMAKE_CURRENT_BINARY_DIR}/views views)
+set_tests_properties(cli.flags_anywhere cli.render_views PROPERTIES LABELS gl TIMEOUT 300)
 # compare_png comes from tests/display (added after this folder; the generator expression is
 # resolved once every folder is read).
 add_test(NAME cli.view_clamp_logged

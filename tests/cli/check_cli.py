@@ -135,6 +135,11 @@ def contradiction_rows(work):
         (rs + ["--sun-disc", "--method", "paper"], [], [], ("--sun-disc", "--method paper"),
          [rs + ["--sun-disc", "--method", "exact"]]),
     ]
+    rv = ["render", "--size", "8x8", "--scene", MISSING + ".toml", "--views", MISSING + ".txt"]
+    rows += [
+        (rv + ["--view", "0,0,60"], rv[-2:], ["--view", "0,0,60"], ("--views", "--view"), None),
+        (rv + ["--out", out], rv[-2:], ["--out", out], ("--views", "--out"), None),
+    ]
     shaping = (["--method", "exact"], ["--window-alpha", "soft"], ["--sun-disc"], ["--composite", "alpha"],
                ["--light-gain", "3"], ["--lightmap-size", "64x16"])
     for opt in shaping:
@@ -241,6 +246,34 @@ def section_view_clamp(work):
     # A view inside the extent: no line.
     rc, _, err3 = run(base + ["--view", "10,0,40", "--out", again])
     check(rc == 0 and "clamped" not in err3, "--view 10,0,40 needs no clamp and says nothing about one", err3)
+
+
+def section_views(work):
+    """render --views: one start draws every view of the list, each the same bytes as its own
+    render; a bad line is refused with the file and line named."""
+    base = ["render", "--scene", SCENE, "--size", "64x48"]
+    views = [("10,-5,70", "a.png"), ("200.5,-30,90", "b.png"), ("359,20,50", "c.png")]
+    listing = os.path.join(work, "views.txt")
+    with open(listing, "w") as f:
+        f.write("# yaw,pitch,fov out\n\n" + "".join("%s %s\n" % (v, os.path.join(work, "batch_" + o)) for v, o in views))
+    rc, _, err = run(base + ["--views", listing])
+    check(rc == 0, "render --views with 3 views: exit 0", err)
+    for v, o in views:
+        rc, _, err = run(base + ["--view", v, "--out", os.path.join(work, "single_" + o)])
+        same = rc == 0 and open(os.path.join(work, "batch_" + o), "rb").read() == \
+            open(os.path.join(work, "single_" + o), "rb").read()
+        check(same, "view %s: the batch's PNG is the single render's, byte for byte" % v, err)
+    # Each broken line stops the batch before a display opens, naming FILE:LINE.
+    for n, line in enumerate(("10,-5 x.png", "10,-5,70", "10,-5,70 x.png extra", "a,b,c x.png"), 1):
+        bad = os.path.join(work, "bad%d.txt" % n)
+        with open(bad, "w") as f:
+            f.write("0,0,60 %s\n%s\n" % (os.path.join(work, "never.png"), line))
+        rc, out, err = run(base + ["--views", bad])
+        check(rc == 2 and lines(err) == ["panolight: error: %s:2: expected YAW,PITCH,FOV OUT.png, got '%s'" % (bad, line)]
+              and not os.path.exists(os.path.join(work, "never.png")), "bad line '%s': exit 2, FILE:2 named" % line,
+              "exit %d, stderr:\n%s" % (rc, err))
+    rc, _, err = run(base + ["--views", os.path.join(work, "missing.txt")])
+    check(rc == 2 and "missing.txt: cannot read the view list" in err, "a missing list: exit 2, named", err)
 
 
 if __name__ == "__main__":

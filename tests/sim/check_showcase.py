@@ -13,7 +13,6 @@ on two frames that `render --view YAW,PITCH,FOV --sun AZ,EL` of the traced numbe
 frame, byte for byte.
 Usage: check_showcase.py PANOLIGHT ROOM demo|sweep OUTDIR [--size WxH] [--seconds N]"""
 import argparse
-import concurrent.futures
 import json
 import os
 import subprocess
@@ -123,14 +122,15 @@ def main():
     judged = [rows[s * HZ] for s in range(a.seconds)]
     w, h = a.size.split("x")
 
-    def bare(r):
-        path = os.path.join(out, "bare_%06d.png" % r["frame"])
-        view = "%.6f,%.6f,%.6f" % (r["view_yaw_deg"], r["view_pitch_deg"], r["view_fov_deg"])
-        sh([pl, "render", "--scene", scene, "--view", view, "--size", a.size, "--no-light", "--out", path])
-        return path
-
-    with concurrent.futures.ThreadPoolExecutor(2) as ex:
-        bares = list(ex.map(bare, judged))
+    # The unlit views of the judged frames, all in one start (`render --views`).
+    bares, lines = [], []
+    for r in judged:
+        bares.append(os.path.join(out, "bare_%06d.png" % r["frame"]))
+        lines.append("%.6f,%.6f,%.6f %s" % (r["view_yaw_deg"], r["view_pitch_deg"], r["view_fov_deg"], bares[-1]))
+    views = os.path.join(out, "bare_views.txt")
+    with open(views, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    sh([pl, "render", "--scene", scene, "--size", a.size, "--no-light", "--views", views])
     on, report, far = 0, [], []
     for r, b in zip(judged, bares):
         shot = os.path.join(frames_dir, "frame_%06d.png" % r["frame"])
