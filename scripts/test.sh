@@ -90,8 +90,9 @@ if [ "$quick" = 0 ]; then
   cmake --build --preset fuzz -j"$jobs" --target all fuzzers
   stage_done "fuzz build"
   echo "== ccache so far: $(ccache_line)"
+  # The fuzz preset runs the fuzz targets and this clang build's unit tests in one ctest: seven
+  # 60 s targets on two cores leave one core idle for the last round, and the unit tests fill it.
   run_tests fuzz build-fuzz || status=1
-  ctest --test-dir build-fuzz -L unit -j"$jobs" --output-on-failure || status=1
   stage_done "fuzz tests"
 fi
 echo "== times (total $(( $(date +%s) - t0 )) s): ${times[*]/%/;}"
