@@ -47,6 +47,20 @@ print("== %s tests: %d, %.0f s summed; slowest: %s" % (sys.argv[1], len(cases), 
 PY
   return $rc
 }
+# trim_corpora DIR BIN: a corpus kept between runs (PANOLIGHT_FUZZ_CORPUS) grows with each one;
+# past 4000 files, a target's folder is merged down to the inputs that add coverage
+# (libFuzzer's -merge=1), so that loading it stays a small part of the target's time.
+trim_corpora() {
+  local dir=$1 bin=$2 t
+  for t in "$dir"/*/; do
+    t=${t%/}
+    [ "$(find "$t" -type f | wc -l)" -gt 4000 ] || continue
+    [ -x "$bin/$(basename "$t")" ] || continue
+    rm -rf "$t.merged" && mkdir -p "$t.merged"
+    "$bin/$(basename "$t")" -merge=1 -timeout=10 -rss_limit_mb=2048 "$t.merged" "$t" >/dev/null 2>&1 &&
+      rm -rf "$t" && mv "$t.merged" "$t" && echo "== fuzz corpus $(basename "$t") merged"
+  done
+}
 ccache_line() { command -v ccache >/dev/null && ccache -s 2>/dev/null | grep -E '^ *(Hits|Misses):' | tr -s ' ' | tr '\n' ' '; }
 
 scripts/setup.sh --no-build
@@ -84,7 +98,7 @@ if [ "$quick" = 0 ]; then
   run_tests tsan build-tsan || status=1
   stage_done "tsan tests"
   echo "== fuzz build"
-  cmake --preset fuzz
+  cmake --preset fuzz ${PANOLIGHT_FUZZ_CORPUS:+-DPANOLIGHT_FUZZ_CORPUS=$PANOLIGHT_FUZZ_CORPUS}
   # The whole tree too, not only the fuzzers: clang's -Werror build of everything (issue 13: any
   # build type builds on GCC 12 and on clang), and its unit tests below.
   cmake --build --preset fuzz -j"$jobs" --target all fuzzers
@@ -92,6 +106,7 @@ if [ "$quick" = 0 ]; then
   echo "== ccache so far: $(ccache_line)"
   # The fuzz preset runs the fuzz targets and this clang build's unit tests in one ctest: seven
   # 60 s targets on two cores leave one core idle for the last round, and the unit tests fill it.
+  [ -n "${PANOLIGHT_FUZZ_CORPUS:-}" ] && trim_corpora "$PANOLIGHT_FUZZ_CORPUS" build-fuzz/tests/fuzz
   run_tests fuzz build-fuzz || status=1
   stage_done "fuzz tests"
 fi

@@ -10,6 +10,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(PANOLIGHT_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs in its CTest test")
+# Where each target keeps the inputs it finds (a folder per target). Empty: the build tree, so a
+# fresh build starts again from the committed seeds. CI points it at a folder that outlives the
+# clone (.ci/run), so that each run's fuzzing goes on from where the last one stopped.
+set(PANOLIGHT_FUZZ_CORPUS "" CACHE PATH "Folder that keeps the fuzz corpora between builds")
 set(PL_FUZZ_SANITIZE address,undefined)
 set(PL_FUZZ_COMPILE_FLAGS -fsanitize=fuzzer-no-link,${PL_FUZZ_SANITIZE} -fno-sanitize-recover=all
     -fno-omit-frame-pointer -g)
@@ -82,6 +86,9 @@ function(pl_add_fuzzer name lib)
 
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
+  if(PANOLIGHT_FUZZ_CORPUS)
+    set(work ${PANOLIGHT_FUZZ_CORPUS}/${name})
+  endif()
   set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
   file(MAKE_DIRECTORY ${work} ${artifacts})
   # New inputs go to the build tree's corpus (first folder); the committed seeds stay as they are.
