@@ -11,6 +11,17 @@ namespace {
 
 constexpr int kLightBorder = 1; // bilinear across the seam needs one wrapped column per side
 constexpr double kSunHalfAngleDeg = 0.265;
+// The lit cells' side in light-map texels (LightLayer::cells): a quarter of a 64-texel mesh column.
+constexpr int kLitCell = 16;
+
+// The lit rectangle's cells from the quads, with highlight_bounds' 2-texel margin.
+void lit_cells(const Highlight& h, int cell_size, LightLayer* layer) {
+    std::vector<TexelQuad> quads;
+    for (const HighlightPiece& piece : h.pieces)
+        for (const PanoQuad& q : piece.quads) quads.push_back({q.v[0].px, q.v[1].px, q.v[2].px, q.v[3].px});
+    layer->cell_size = cell_size;
+    mark_lit_cells(quads, 2.0, layer);
+}
 
 void set_frame_uniform(int loc, const PanoramaFrame& f) {
     glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom),
@@ -202,6 +213,7 @@ bool LightmapPass::update(const Scene& scene, const Light& light, const Lightmap
         h = compute_highlight(scene, light, options.method, width, height, options.tess);
         highlight_bounds(h, width, height, &next);
     }
+    lit_cells(h, options.method == Method::exact ? 0 : kLitCell, &next);
     // A whole turn has one wrapped column on each side (bilinear across the seam); a part, one
     // zero texel on each side of its margin.
     next.x0 = next.full_width() ? -kLightBorder : next.lit_x0 - 1;

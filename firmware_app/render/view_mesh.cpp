@@ -8,6 +8,11 @@
 namespace pl {
 namespace {
 
+// Rows inside the lit rectangle every this many light-map rows (build_view_mesh): measured on the
+// bench's 1080p view, 32 and 64 cost as much in triangles (each row line is a row of partly
+// covered 4x4 blocks across the view, shaded twice) as they saved in composite; 128 and 256 won.
+constexpr int kLitRowTexels = 128;
+
 
 // What the view can see: u (unwrapped, u0 < u1, at most one turn) and cylinder height y, and
 // whether it reaches past the caps' elevation above or below.
@@ -287,51 +292,82 @@ MeshVertex cell_vertex(const PanoramaTexture& pano, const PanoramaFrame& frame, 
     return mv;
 }
 
+// Whether light can fall on the cell between column lines c, c + 1 and row lines r, r + 1 of a lit
+// span pair: its light-map extent, widened by the row corrections' largest shift (the sag and the
+// parabola, a quarter of each coefficient) and 1.5 texels for the bilinear fetch, meets a lit cell.
+bool cell_may_be_lit(const PanoramaFrame& frame, const LightLayer& light, const Span& cs,
+                     const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
+                     int c, int r) {
+    const double chord2 = 2.0 - 2.0 * std::cos(2 * kPi * (us[size_t(c + 1)] - us[size_t(c)]));
+    const double sag = 0.5 * chord2 * (1.0 + 3.0 * chord2 / 32.0), dy = ys[size_t(r + 1)] - ys[size_t(r)];
+    double shift = 0;
+    for (int k = 0; k < 2; ++k) {
+        double d1 = 0, d2 = 0;
+        v_derivatives(frame, ys[size_t(r + k)], &d1, &d2);
+        shift = std::max(shift, (std::abs(d1 * ys[size_t(r + k)] * sag) + std::abs(d2) / 2 * dy * dy) / 4);
+    }
+    const double my = 1.5 + shift * light.height, mx = 1.5;
+    const double x0 = (us[size_t(c)] - cs.light_wrap) * light.width - light.lit_x0;
+    const double x1 = (us[size_t(c + 1)] - cs.light_wrap) * light.width - light.lit_x0;
+    const double ya = vs[size_t(r)] * light.height - light.lit_y0, yb = vs[size_t(r + 1)] * light.height - light.lit_y0;
+    return light.may_be_lit(x0 - mx, x1 + mx, std::min(ya, yb) - my, std::max(ya, yb) + my);
+}
+
 // Vertices and indices of the grid cells between column span `cs` and row span `rs`, four
-// vertices a cell, in bands of at most 65536 vertices (16-bit indices, GLES 2).
+// vertices a cell, in bands of at most 65536 vertices (16-bit indices, GLES 2). In a lit span
+// pair the cells light can fall on go to one piece, the others to a plain one (whole_rect: all lit).
 void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
                  const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
-                 const Span& cs, const Span& rs, ViewMesh* out) {
+                 const Span& cs, const Span& rs, bool whole_rect, ViewMesh* out) {
     ViewMesh& mesh = *out;
     const int tile_index = rs.tile * pano.columns + cs.tile;
     const TextureTile& tile = pano.tiles[size_t(tile_index)];
     const int cells = cs.last - cs.first;
     const int band = std::max(1, 65535 / (4 * std::max(1, cells)));
+    const bool span_lit = cs.lit && rs.lit;
     for (int r0 = rs.first; r0 < rs.last; r0 += band) {
         const int r1 = std::min(rs.last, r0 + band);
-        MeshPiece piece;
-        piece.tile = tile_index;
-        piece.lit = cs.lit && rs.lit;
-        piece.minifies = rs.minifies;
-        piece.first_vertex = int(mesh.vertices.size());
-        piece.first_index = int(mesh.indices.size());
-        for (int r = r0; r < r1; ++r) {
-            const double dy = ys[size_t(r + 1)] - ys[size_t(r)];
-            for (int c = cs.first; c < cs.last; ++c) {
-                const double dphi = 2 * kPi * (us[size_t(c + 1)] - us[size_t(c)]);
-                const double chord2 = 2.0 - 2.0 * std::cos(dphi);
-                const auto a = static_cast<unsigned short>(mesh.vertices.size() - size_t(piece.first_vertex));
-                for (int k = 0; k < 4; ++k) {
-                    const int dc = k & 1, dr = k >> 1;
-                    mesh.vertices.push_back(cell_vertex(pano, frame, light, tile, cs, piece.lit, us[size_t(c + dc)],
-                                                        ys[size_t(r + dr)], vs[size_t(r + dr)], float(dc), float(dr),
-                                                        chord2, dy));
+        std::vector<char> cell_lit;
+        for (int r = r0; r < r1; ++r)
+            for (int c = cs.first; c < cs.last; ++c)
+                cell_lit.push_back(span_lit && (whole_rect || cell_may_be_lit(frame, *light, cs, us, ys, vs, c, r)));
+        for (const bool lit : {true, false}) {
+            MeshPiece piece;
+            piece.tile = tile_index;
+            piece.lit = lit;
+            piece.minifies = rs.minifies;
+            piece.first_vertex = int(mesh.vertices.size());
+            piece.first_index = int(mesh.indices.size());
+            size_t i = 0;
+            for (int r = r0; r < r1; ++r) {
+                const double dy = ys[size_t(r + 1)] - ys[size_t(r)];
+                for (int c = cs.first; c < cs.last; ++c) {
+                    if (bool(cell_lit[i++]) != lit) continue;
+                    const double dphi = 2 * kPi * (us[size_t(c + 1)] - us[size_t(c)]);
+                    const double chord2 = 2.0 - 2.0 * std::cos(dphi);
+                    const auto a = static_cast<unsigned short>(mesh.vertices.size() - size_t(piece.first_vertex));
+                    for (int k = 0; k < 4; ++k) {
+                        const int dc = k & 1, dr = k >> 1;
+                        mesh.vertices.push_back(cell_vertex(pano, frame, light, tile, cs, lit, us[size_t(c + dc)],
+                                                            ys[size_t(r + dr)], vs[size_t(r + dr)], float(dc),
+                                                            float(dr), chord2, dy));
+                    }
+                    const auto b = static_cast<unsigned short>(a + 2);
+                    mesh.indices.insert(mesh.indices.end(),
+                                        {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
+                                         static_cast<unsigned short>(b + 1), b});
                 }
-                const auto b = static_cast<unsigned short>(a + 2);
-                mesh.indices.insert(mesh.indices.end(),
-                                    {a, static_cast<unsigned short>(a + 1), b, static_cast<unsigned short>(a + 1),
-                                     static_cast<unsigned short>(b + 1), b});
             }
+            piece.index_count = int(mesh.indices.size()) - piece.first_index;
+            if (piece.index_count > 0) mesh.pieces.push_back(piece);
         }
-        piece.index_count = int(mesh.indices.size()) - piece.first_index;
-        mesh.pieces.push_back(piece);
     }
 }
 
 } // namespace
 
 ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
-                         int height, const LightLayer* light, double eps) {
+                         int height, const LightLayer* light, double eps, bool whole_rect) {
     ViewMesh mesh;
     const ViewRange range = view_range(pano, frame, rays, width, height);
     mesh.max_footprint = range.max_footprint;
@@ -375,6 +411,11 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
         add_sorted(&ycuts, mesh_y_of_v(frame, double(light->lit_y1) / light->height), range.y0, range.y1);
     }
     ys.insert(ys.end(), ycuts.begin(), ycuts.end());
+    // Inside the lit rectangle, rows every kLitRowTexels light-map rows, so that the cells the
+    // patch misses (a floor parallelogram's rectangle is mostly dark) take the plain program.
+    if (light && !light->empty() && light->cell_size > 0)
+        for (int ly = light->lit_y0 + kLitRowTexels; ly < light->lit_y1; ly += kLitRowTexels)
+            add_sorted(&ys, mesh_y_of_v(frame, double(ly) / light->height), range.y0, range.y1);
     sort_unique(&ys);
     sort_unique(&ycuts);
     std::vector<char> ycut(ys.size(), 0);
@@ -387,7 +428,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     const std::vector<Span> cols = column_spans(pano, light, us, ucut);
     const std::vector<Span> rows = row_spans(pano, frame, light, alpha, ys, ycut);
     for (const Span& rs : rows)
-        for (const Span& cs : cols) emit_pieces(pano, frame, light, us, ys, vs, cs, rs, &mesh);
+        for (const Span& cs : cols) emit_pieces(pano, frame, light, us, ys, vs, cs, rs, whole_rect, &mesh);
     // Caps: a fan over the same column lines as the mesh's edge row, so no crack between them.
     for (int side = 0; side < 2; ++side) {
         if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;

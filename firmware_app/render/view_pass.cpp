@@ -9,6 +9,79 @@
 
 namespace pl {
 
+bool LightLayer::may_be_lit(double ax, double bx, double ay, double by) const {
+    const int w = lit_x1 - lit_x0, h = lit_y1 - lit_y0;
+    if (empty() || bx <= 0 || by <= 0 || ax >= w || ay >= h) return false;
+    if (cell_size <= 0 || cells.empty()) return true;
+    const int cx0 = std::max(0, int(std::floor(ax / cell_size))), cx1 = std::min(cells_x - 1, int(std::floor(bx / cell_size)));
+    const int cy0 = std::max(0, int(std::floor(ay / cell_size))), cy1 = std::min(cells_y - 1, int(std::floor(by / cell_size)));
+    for (int cy = cy0; cy <= cy1; ++cy)
+        for (int cx = cx0; cx <= cx1; ++cx)
+            if (cells[size_t(cy) * size_t(cells_x) + size_t(cx)]) return true;
+    return false;
+}
+
+namespace {
+// Whether convex quad q (corners in order) comes within `margin` of the box [x0, x1] x [y0, y1]:
+// no separating axis among the box's two and the quad's four edge normals.
+bool quad_meets_box(const TexelQuad& q, double margin, double x0, double x1, double y0, double y1) {
+    const glm::dvec2 c(0.5 * (x0 + x1), 0.5 * (y0 + y1)), e(0.5 * (x1 - x0), 0.5 * (y1 - y0));
+    for (int i = 0; i < 4; ++i) {
+        const glm::dvec2 d = q[size_t((i + 1) % 4)] - q[size_t(i)];
+        const double len = glm::length(d);
+        if (len < 1e-12) continue;
+        const glm::dvec2 n(-d.y / len, d.x / len);
+        double lo = 1e300, hi = -1e300;
+        for (const glm::dvec2& p : q) {
+            lo = std::min(lo, glm::dot(n, p - c));
+            hi = std::max(hi, glm::dot(n, p - c));
+        }
+        const double r = std::abs(n.x) * e.x + std::abs(n.y) * e.y + margin;
+        if (lo > r || hi < -r) return false;
+    }
+    return true;
+}
+} // namespace
+
+void mark_lit_cells(const std::vector<TexelQuad>& quads, double margin, LightLayer* layer) {
+    LightLayer& l = *layer;
+    l.cells.clear();
+    l.cells_x = l.cells_y = 0;
+    if (l.empty() || l.cell_size <= 0) return;
+    const int w = l.lit_x1 - l.lit_x0, h = l.lit_y1 - l.lit_y0, cs = l.cell_size;
+    l.cells_x = (w + cs - 1) / cs;
+    l.cells_y = (h + cs - 1) / cs;
+    l.cells.assign(size_t(l.cells_x) * size_t(l.cells_y), 0);
+    for (const TexelQuad& q0 : quads) {
+        double bx0 = 1e300, bx1 = -1e300, by0 = 1e300, by1 = -1e300;
+        for (const glm::dvec2& p : q0) {
+            bx0 = std::min(bx0, p.x);
+            bx1 = std::max(bx1, p.x);
+            by0 = std::min(by0, p.y);
+            by1 = std::max(by1, p.y);
+        }
+        const int cy0 = std::max(0, int(std::floor((by0 - margin - l.lit_y0) / cs)));
+        const int cy1 = std::min(l.cells_y - 1, int(std::floor((by1 + margin - l.lit_y0) / cs)));
+        // The quad at every whole turn that meets the rectangle (the rectangle may run past the seam).
+        const int k0 = int(std::floor((l.lit_x0 - bx1 - margin) / l.width));
+        const int k1 = int(std::ceil((l.lit_x1 - bx0 + margin) / l.width));
+        for (int k = k0; k <= k1; ++k) {
+            const double shift = double(k) * l.width - l.lit_x0;
+            if (bx1 + margin + shift < 0 || bx0 - margin + shift >= w) continue;
+            TexelQuad q = q0;
+            for (glm::dvec2& p : q) p += glm::dvec2(shift, -double(l.lit_y0));
+            const int cx0 = std::max(0, int(std::floor((bx0 - margin + shift) / cs)));
+            const int cx1 = std::min(l.cells_x - 1, int(std::floor((bx1 + margin + shift) / cs)));
+            for (int cy = cy0; cy <= cy1; ++cy)
+                for (int cx = cx0; cx <= cx1; ++cx) {
+                    unsigned char& cell = l.cells[size_t(cy) * size_t(l.cells_x) + size_t(cx)];
+                    if (!cell && quad_meets_box(q, margin, double(cx * cs), double((cx + 1) * cs), double(cy * cs), double((cy + 1) * cs)))
+                        cell = 1;
+                }
+        }
+    }
+}
+
 unsigned make_fullscreen_triangle() {
     const float tri[] = {-1.f, -1.f, 3.f, -1.f, -1.f, 3.f};
     GLuint vbo = 0;
@@ -159,7 +232,10 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     rays.up = rotate_azimuth(rays.up, -frame_in.yaw_deg);
     PanoramaFrame frame = frame_in;
     frame.yaw_deg = 0.0;
-    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light);
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light, kMeshMaxErrorTexels, whole_rect_);
+    lit_cells_ = 0;
+    for (const MeshPiece& piece : mesh.pieces)
+        if (piece.lit) lit_cells_ += piece.index_count / 6;
     const std::string probe = probe_ == ViewProbe::no_row_correction ? "#define PL_PROBE_NO_CORRECTION 1\n"
                               : probe_ == ViewProbe::no_texture      ? "#define PL_PROBE_NO_TEXTURE 1\n"
                                                                      : "";

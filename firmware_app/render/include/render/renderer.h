@@ -48,6 +48,7 @@ public:
     int tiles_drawn() const { return view_.tiles_drawn(); }
     const ViewPass& view() const { return view_; }
     void set_view_probe(ViewProbe probe) { view_.set_probe(probe); } // bench render's probe rows
+    void set_whole_rect_composite(bool on) { view_.set_whole_rect_composite(on); } // tests' reference
     // Which sampling path the view uses: "gradients" (textureGrad), "implicit" (derivatives, the
     // seam-free u choice) or "bilinear" (no mipmaps).
     const char* sampling_path() const;

@@ -61,9 +61,12 @@ struct ViewMesh {
     int columns = 0, rows = 0;            // grid lines used (for the trace and tests)
 };
 
-// The mesh for `rays` on a width x height target. `light` (may be null) marks the lit pieces.
+// The mesh for `rays` on a width x height target. `light` (may be null) marks the lit pieces:
+// the cells inside its lit rectangle that meet one of its lit cells (LightLayer::cells), or with
+// `whole_rect` every cell inside the rectangle (the composite before issue 12's fourth round).
 ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
-                         int height, const LightLayer* light, double max_error_texels = kMeshMaxErrorTexels);
+                         int height, const LightLayer* light, double max_error_texels = kMeshMaxErrorTexels,
+                         bool whole_rect = false);
 
 // Panorama v of cylinder height y, and back (both projections).
 double mesh_v_of_y(const PanoramaFrame& frame, double y);

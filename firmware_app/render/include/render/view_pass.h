@@ -3,6 +3,7 @@
 // composited only on the mesh pieces inside its lit rectangle, and near a pole the per-pixel
 // shader (explicit-gradient mip sampling, view.frag.glsl).
 #pragma once
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -29,7 +30,23 @@ struct LightLayer {
     int lit_x0 = 0, lit_x1 = 0, lit_y0 = 0, lit_y1 = 0;
     bool empty() const { return lit_x1 <= lit_x0 || lit_y1 <= lit_y0; }
     bool full_width() const { return lit_x1 - lit_x0 >= width; }
+    // Where inside the lit rectangle light can be: cells of cell_size x cell_size light-map
+    // texels from (lit_x0, lit_y0), row-major, 1 where some quad's bounds (with a margin) reach.
+    // The view composites only on the mesh cells that meet a marked one (issue 12's fourth
+    // round: the rectangle around a floor parallelogram is mostly dark). No cells (cell_size 0,
+    // `exact`): the whole rectangle may be lit.
+    int cell_size = 0, cells_x = 0, cells_y = 0;
+    std::vector<unsigned char> cells;
+    // Whether light can fall in [ax, bx] x [ay, by], light-map texels relative to (lit_x0,
+    // lit_y0) (x in the lit rectangle's own turn). Outside the rectangle: false.
+    bool may_be_lit(double ax, double bx, double ay, double by) const;
 };
+
+// Marks `layer`'s cells (layer.cell_size, its lit rectangle set) that convex quads reach, each
+// widened by `margin` texels: light-map texel coordinates (x anywhere round the circle), the
+// corners in order round the quad.
+using TexelQuad = std::array<glm::dvec2, 4>;
+void mark_lit_cells(const std::vector<TexelQuad>& quads, double margin, LightLayer* layer);
 
 enum class Composite { multiply, alpha };
 struct CompositeOptions {
@@ -69,6 +86,11 @@ public:
     bool bilinear_only() const { return bilinear_only_; }
     bool caps_drawn() const { return caps_drawn_; }
     void set_probe(ViewProbe probe) { probe_ = probe; }
+    // Composite on every mesh cell inside the lit rectangle, not only on those light can fall on
+    // (the tests' reference; LightLayer::cells).
+    void set_whole_rect_composite(bool on) { whole_rect_ = on; }
+    // Of the last draw: the lit mesh cells (drawn with the composite) and all cells inside the lit rectangle.
+    int lit_cells() const { return lit_cells_; }
 
 private:
     // The program for these #defines, built on first use (null and build_error_ on failure):
@@ -87,6 +109,8 @@ private:
     int mesh_vertices_ = 0, mesh_triangles_ = 0;
     bool bilinear_only_ = false, caps_drawn_ = false;
     ViewProbe probe_ = ViewProbe::none;
+    bool whole_rect_ = false;
+    int lit_cells_ = 0;
     // The min filter each tile texture has now (glTexParameteri only on a change).
     std::map<unsigned, bool> trilinear_now_;
 };
