@@ -1,12 +1,18 @@
 // test_view_light.cpp: the light map's lit rectangle and the view's composite limited to it.
 // highlight_bounds on the circle (a patch across the seam, nothing lit, a whole ring), and the
 // bundled room's sunlit view: brighter inside the patch, the photo (within 1/255) everywhere else.
+// The lit cells (issue 12's fourth round): the composite only on the mesh cells the quads can
+// reach gives the same frame as on every cell of the lit rectangle, and no cell with a lit
+// light-map texel in it is drawn with the plain program.
 #include <gtest/gtest.h>
 #include <GLES2/gl2.h>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include "gl_fixture.h"
 #include "render/lightmap_pass.h"
 #include "render/renderer.h"
+#include "render/view_mesh.h"
 
 namespace pl::test {
 namespace {
@@ -92,6 +98,125 @@ TEST(ViewLight, CompositeOnlyInsideThePatch) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fbo);
     glDeleteTextures(1, &tex);
+}
+
+struct LitFixture {
+    Scene scene;
+    PanoramaRenderer r;
+    GLuint tex = 0, fbo = 0;
+    int w = 0, h = 0;
+    bool open(int width, int height) {
+        w = width;
+        h = height;
+        std::string error;
+        if (!load_scene(std::string(PANOLIGHT_SOURCE_DIR) + "/content/brick_room/scene.toml", &scene, &error) ||
+            !r.init(RendererOptions{}, &error) || !r.load_scene(scene, &error)) {
+            ADD_FAILURE() << error;
+            return false;
+        }
+        glGenTextures(1, &tex);
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        return true;
+    }
+    ~LitFixture() {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        if (fbo) glDeleteFramebuffers(1, &fbo);
+        if (tex) glDeleteTextures(1, &tex);
+    }
+};
+
+// Views over the patch (the wall ahead, the floor, across it at an angle) and a seam view, and suns
+// moved round: the frame with the composite on the lit cells only equals the one with it on every
+// cell of the lit rectangle (the plain program on a cell with light would lose the patch there).
+TEST(ViewLight, LitCellsGiveTheWholeRectanglesFrame) {
+    ASSERT_TRUE(gl_display());
+    LitFixture f;
+    ASSERT_TRUE(f.open(480, 270));
+    std::string error;
+    int fewer = 0;
+    for (const double daz : {0.0, 6.0, -9.0})
+        for (const Camera cam : {Camera{0, -12, 70}, Camera{-30, -12, 70}, Camera{25, -40, 60}, Camera{10, -60, 90},
+                                 Camera{180, -20, 70}}) {
+            Light l = f.scene.light;
+            l.azimuth_deg += daz;
+            ASSERT_TRUE(f.r.set_light(l, &error)) << error;
+            f.r.set_whole_rect_composite(true);
+            const auto whole = draw(f.r, f.fbo, f.w, f.h, cam);
+            const int whole_cells = f.r.view().lit_cells();
+            f.r.set_whole_rect_composite(false);
+            const auto cells = draw(f.r, f.fbo, f.w, f.h, cam);
+            const int lit_cells = f.r.view().lit_cells();
+            int worst = 0;
+            for (size_t i = 0; i < cells.size(); ++i) worst = std::max(worst, std::abs(int(cells[i]) - int(whole[i])));
+            EXPECT_LE(worst, 1) << "view " << cam.yaw_deg << "," << cam.pitch_deg << " sun +" << daz;
+            EXPECT_LE(lit_cells, whole_cells);
+            if (lit_cells < whole_cells) ++fewer;
+        }
+    EXPECT_GT(fewer, 3) << "the lit cells never left a cell of the rectangle out";
+}
+
+// On the CPU, from the light map as drawn: every mesh cell of a plain piece has no lit texel within
+// its extent (its corners' u and v) widened by the bilinear footprint (1 texel) and, in v, by the
+// row correction's shift (under a texel more here), so light never falls on a plain cell. Cells
+// past the panorama's top or bottom (the mesh's padding; the clamped views never show them) are skipped.
+TEST(ViewLight, NoLitTexelInAPlainCell) {
+    ASSERT_TRUE(gl_display());
+    LitFixture f;
+    ASSERT_TRUE(f.open(64, 36));
+    std::string error;
+    ASSERT_TRUE(f.r.set_light(f.scene.light, &error)) << error;
+    std::vector<unsigned char> map;
+    int channels = 0;
+    ASSERT_TRUE(f.r.lightmap().read_back(&map, &channels, &error)) << error;
+    const LightLayer& layer = f.r.lightmap().layer();
+    const int lw = layer.width, lh = layer.height;
+    auto lit_near = [&](double u0, double u1, double v0, double v1) {
+        const int x0 = int(std::floor(u0 * lw)) - 1, x1 = int(std::ceil(u1 * lw)) + 1;
+        const int y0 = std::max(0, int(std::floor(v0 * lh)) - 2), y1 = std::min(lh - 1, int(std::ceil(v1 * lh)) + 2);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+                if (map[(size_t(y) * lw + size_t(((x % lw) + lw) % lw)) * size_t(channels)] != 0) return true;
+        return false;
+    };
+    const PanoramaFrame frame = f.scene.panorama.frame;
+    int plain_cells = 0, lit_cells = 0, lit_with_light = 0;
+    for (const Camera cam : {Camera{0, -12, 70}, Camera{-30, -12, 70}, Camera{25, -40, 60}, Camera{10, -60, 90}}) {
+        CameraRays rays = camera_rays(clamp_camera(frame, cam, 16.0 / 9.0), 16.0 / 9.0);
+        rays.forward = rotate_azimuth(rays.forward, -frame.yaw_deg);
+        rays.right = rotate_azimuth(rays.right, -frame.yaw_deg);
+        rays.up = rotate_azimuth(rays.up, -frame.yaw_deg);
+        PanoramaFrame f0 = frame;
+        f0.yaw_deg = 0;
+        const ViewMesh mesh = build_view_mesh(f.r.panorama(), f0, rays, 1920, 1080, &layer);
+        for (const MeshPiece& piece : mesh.pieces)
+            for (int c = 0; c < piece.index_count / 6; ++c) {
+                const MeshVertex* v = &mesh.vertices[size_t(piece.first_vertex + 4 * c)];
+                double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+                for (int k = 0; k < 4; ++k) {
+                    u0 = std::min(u0, double(v[k].u));
+                    u1 = std::max(u1, double(v[k].u));
+                    const double pv = mesh_v_of_y(f0, double(v[k].y));
+                    v0 = std::min(v0, pv);
+                    v1 = std::max(v1, pv);
+                }
+                if (v0 >= 1.0 || v1 <= 0.0) continue;
+                const bool light_here = lit_near(u0, u1, v0, v1);
+                if (piece.lit) {
+                    ++lit_cells;
+                    lit_with_light += light_here ? 1 : 0;
+                } else {
+                    ++plain_cells;
+                    EXPECT_FALSE(light_here) << "a plain cell with light: u " << u0 << ".." << u1 << " v " << v0
+                                             << ".." << v1 << ", view " << cam.yaw_deg << "," << cam.pitch_deg;
+                }
+            }
+    }
+    EXPECT_GT(lit_with_light, 0) << "no cell of the views meets the patch";
+    EXPECT_GT(plain_cells, lit_cells);
 }
 
 } // namespace
