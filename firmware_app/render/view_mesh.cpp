@@ -8,11 +8,6 @@
 namespace pl {
 namespace {
 
-// Rows inside the lit rectangle every this many light-map rows (build_view_mesh): measured on the
-// bench's 1080p view, 32 and 64 cost as much in triangles (each row line is a row of partly
-// covered 4x4 blocks across the view, shaded twice) as they saved in composite; 128 and 256 won.
-constexpr int kLitRowTexels = 128;
-
 
 // What the view can see: u (unwrapped, u0 < u1, at most one turn) and cylinder height y, and
 // whether it reaches past the caps' elevation above or below.
@@ -411,11 +406,9 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
         add_sorted(&ycuts, mesh_y_of_v(frame, double(light->lit_y1) / light->height), range.y0, range.y1);
     }
     ys.insert(ys.end(), ycuts.begin(), ycuts.end());
-    // Inside the lit rectangle, rows every kLitRowTexels light-map rows, so that the cells the
-    // patch misses (a floor parallelogram's rectangle is mostly dark) take the plain program.
-    if (light && !light->empty() && light->cell_size > 0)
-        for (int ly = light->lit_y0 + kLitRowTexels; ly < light->lit_y1; ly += kLitRowTexels)
-            add_sorted(&ys, mesh_y_of_v(frame, double(ly) / light->height), range.y0, range.y1);
+    // No extra rows inside the lit rectangle for the lit cells: measured (issue 12's fourth round,
+    // docs/performance.md), rows every 32 to 256 light-map rows cost the 1080p bench view as much
+    // in partly covered blocks along each row line as the smaller composite saved.
     sort_unique(&ys);
     sort_unique(&ycuts);
     std::vector<char> ycut(ys.size(), 0);
