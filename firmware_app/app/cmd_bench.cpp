@@ -3,7 +3,8 @@
 // patch, and the full frame (view turning and sun relit every frame), and prints the medians and
 // each row's median ratio to the blit (aims: view <= 1.3 x blit, full frame <= 1.5 x); with
 // --probes also the view with one part of its per-pixel work left out (render/view_pass.h's
-// ViewProbe), which says where its time goes. Every draw ends in glFinish, so the time is the
+// ViewProbe), which says where its time goes, and the light-map redraw with no quad drawn
+// (its fixed part: the highlight, the clear, the binds and the flush). Every draw ends in glFinish, so the time is the
 // GPU's, not the command queue's.
 #include <CLI/CLI.hpp>
 #include <GLES2/gl2.h>
@@ -242,6 +243,12 @@ int run_bench(const BenchArgs& a) {
                                 last_sun = i + 1;
                                 sun(last_sun);
                             }, {}, {}});
+            if (a.probes)
+                rows.push_back({"probe: light map, no quads drawn", [&](int i) {
+                                    renderer.set_lightmap_probe_no_quads(true);
+                                    sun(i + 2001); // a light of its own: the other rows' maps stay right
+                                    renderer.set_lightmap_probe_no_quads(false);
+                                }, {}, {}});
             rows.push_back({"full frame: view turning, sun moving", [&](int i) {
                                 last_sun = i + 1001;
                                 sun(last_sun);

@@ -238,7 +238,7 @@ bool LightmapPass::update(const Scene& scene, const Light& light, const Lightmap
     glBlendFunc(GL_ONE, GL_ONE); // windows add up; mask values clamp at 1 (a union)
     bool ok = true;
     if (options.method == Method::exact) ok = draw_exact(scene, light, options, error);
-    else if (!next.empty()) ok = draw_quads(h, options);
+    else if (!next.empty() && !probe_no_quads_) ok = draw_quads(h, options);
     quads_drawn_ = h.quad_count();
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);

@@ -46,6 +46,9 @@ public:
     bool read_back(std::vector<unsigned char>* out, int* channels, std::string* error) const;
     // Bytes of the light-map texture (its allocation).
     size_t texture_bytes() const;
+    // `bench render --probes` only: redraws clear and bind as usual but draw no quad (a dark,
+    // wrong map), so that the light-map row's gap to this one is the quads' fill.
+    void set_probe_no_quads(bool on) { probe_no_quads_ = on; }
 
     // What a map is drawn from: a redraw happens when any of it differs.
     struct Inputs {
@@ -75,6 +78,7 @@ private:
     int redraw_count_ = 0;
     int quads_drawn_ = 0;
     bool valid_ = false;
+    bool probe_no_quads_ = false;
     Inputs drawn_;
 };
 

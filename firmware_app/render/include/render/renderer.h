@@ -49,6 +49,7 @@ public:
     const ViewPass& view() const { return view_; }
     void set_view_probe(ViewProbe probe) { view_.set_probe(probe); } // bench render's probe rows
     void set_whole_rect_composite(bool on) { view_.set_whole_rect_composite(on); } // tests' reference
+    void set_lightmap_probe_no_quads(bool on) { lightmap_.set_probe_no_quads(on); } // bench render's probe row
     // Which sampling path the view uses: "gradients" (textureGrad), "implicit" (derivatives, the
     // seam-free u choice) or "bilinear" (no mipmaps).
     const char* sampling_path() const;
