@@ -10,7 +10,7 @@
 //
 // The mesh is cut into pieces at every panorama seam, tile boundary and light-map boundary, so
 // each piece samples one tile with one wrap of u, and the light-map fetch runs only on pieces
-// inside the lit rectangle.
+// inside the lit rectangle, and there only on the cells light can reach (LightLayer::cells).
 #pragma once
 #include <vector>
 #include "scene/projection.h"

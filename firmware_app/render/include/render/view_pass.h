@@ -1,6 +1,6 @@
 // view_pass.h: the panorama view: the view mesh (view_mesh.h) with a plain texture fetch per pixel
 // (bilinear where the whole view magnifies, trilinear only where it minifies), the light map
-// composited only on the mesh pieces inside its lit rectangle, and near a pole the per-pixel
+// composited only on the mesh cells inside its lit rectangle that light can reach, and near a pole the per-pixel
 // shader (explicit-gradient mip sampling, view.frag.glsl).
 #pragma once
 #include <array>
