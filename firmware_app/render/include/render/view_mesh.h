@@ -10,7 +10,7 @@
 //
 // The mesh is cut into pieces at every panorama seam, tile boundary and light-map boundary, so
 // each piece samples one tile with one wrap of u, and the light-map fetch runs only on pieces
-// inside the lit rectangle.
+// inside the lit rectangle, and there only on the cells light can reach (LightLayer::cells).
 #pragma once
 #include <vector>
 #include "scene/projection.h"
@@ -61,9 +61,12 @@ struct ViewMesh {
     int columns = 0, rows = 0;            // grid lines used (for the trace and tests)
 };
 
-// The mesh for `rays` on a width x height target. `light` (may be null) marks the lit pieces.
+// The mesh for `rays` on a width x height target. `light` (may be null) marks the lit pieces:
+// the cells inside its lit rectangle that meet one of its lit cells (LightLayer::cells), or with
+// `whole_rect` every cell inside the rectangle (the composite before issue 12's fourth round).
 ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
-                         int height, const LightLayer* light, double max_error_texels = kMeshMaxErrorTexels);
+                         int height, const LightLayer* light, double max_error_texels = kMeshMaxErrorTexels,
+                         bool whole_rect = false);
 
 // Panorama v of cylinder height y, and back (both projections).
 double mesh_v_of_y(const PanoramaFrame& frame, double y);
