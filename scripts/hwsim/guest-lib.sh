@@ -100,6 +100,35 @@ hwsim_wait_trace_detents() {
   hwsim_fail "trace $1: detents ${got:-none} after $3 s, expected $2"
 }
 
+# hwsim_trace_plateau_s TRACE N [HOLD_S]: for how long (trace time, seconds) the trace's last
+# complete lines have held detents N (0 when the last shows another value); with HOLD_S, exits 0
+# only when that is at least HOLD_S. One awk over the file: the waits below poll it, and under
+# TCG every process a poll starts is time the player does not get (a tail|grep|sed|awk poll every
+# 0.1 s stretched the evdev scenarios from 22 to 34-50 s).
+hwsim_trace_plateau_s() {
+  [ -s "$1" ] || { echo 0; [ -z "${3:-}" ]; return; }
+  awk -v n="$2" -v h="${3:-0}" '/}$/ {
+      if (match($0, /"t":[0-9.]+/)) t = substr($0, RSTART + 4, RLENGTH - 4) + 0
+      if (match($0, /"detents":-?[0-9]+/)) d = substr($0, RSTART + 10, RLENGTH - 10) + 0
+      if (d == n) { if (!run) first = t; run = 1; last = t } else run = 0
+    }
+    END { s = run ? last - first : 0; printf "%.3f\n", s; exit !(run && s >= h) }' "$1"
+}
+
+# hwsim_wait_trace_plateau TRACE N HOLD_S SECONDS: until the trace has held detents N for HOLD_S
+# of its own time. A knob that turns on only then makes a plateau check_trace.py counts (one of at
+# least --min-plateau-s) whatever the host's load; a fixed wait in the knob did not always (a
+# frame of 0.3-0.6 s under TCG at load 13 left a 0.8 s hold under 0.3 s of trace).
+hwsim_wait_trace_plateau() {
+  local deadline=$(( $(date +%s) + $4 )) got=0
+  while [ "$(date +%s)" -le "$deadline" ]; do
+    hwsim_app_alive
+    got=$(hwsim_trace_plateau_s "$1" "$2" "$3") && return 0
+    sleep 0.2
+  done
+  hwsim_fail "trace $1: detents $2 held for ${got} s after $4 s, expected $3 s (last: $(hwsim_trace_detents "$1"))"
+}
+
 # hwsim_wait_trace_frames TRACE SECONDS: until the player has written its first frame
 hwsim_wait_trace_frames() {
   local deadline=$(( $(date +%s) + $2 ))

@@ -84,6 +84,23 @@ function(hwsim_add_test name script kind)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_${kind} TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
+  if(kind STREQUAL gpio)
+    hwsim_chain_gpio(hwsim.${name})
+  endif()
+endfunction()
+
+# The GPIO lock's tests are the lane's critical chain (seven tests one after the other, 200-285 s),
+# and ctest -j2 starts the shared boots' fixtures first (they are dependencies; COST does not
+# change that, tried). ctest orders by dependency depth, deepest first, so the chain is made one:
+# each GPIO test DEPENDS on the one before (an order only: a failed test does not stop the next).
+# Its head then starts at once and the chain runs beside everything else, on one core.
+set_property(GLOBAL PROPERTY hwsim_gpio_chain_last "")
+function(hwsim_chain_gpio test)
+  get_property(last GLOBAL PROPERTY hwsim_gpio_chain_last)
+  if(last)
+    set_property(TEST ${test} APPEND PROPERTY DEPENDS ${last})
+  endif()
+  set_property(GLOBAL PROPERTY hwsim_gpio_chain_last ${test})
 endfunction()
 
 # Stand-ins: the kernel paths themselves, read with libgpiod's gpiomon and with hidapi.
@@ -151,6 +168,7 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
     # for 2 clicks) with v2.button_bounce beside it (docs/hwsim.md): taken back, cause not proven.
     set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_gpio TIMEOUT 450
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
+    hwsim_chain_gpio(hwsim.v2.${name})
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
   hwsim_add_v2_test(button_bounce button_bounce.sh)
@@ -189,7 +207,7 @@ endfunction()
 
 # The display: `panolight run --display kms` on the kernel's bochs and virtio-gpu DRM drivers
 # (kms_host.sh boots the guest with the device and a QMP socket; tests/hwsim/kms.sh runs in it).
-# At most two full player starts a boot, so that a boot stays near 30 s. Not in a timing lock: no
+# One full player start a boot, so that a boot stays near 30 s. Not in a timing lock: no
 # edge timing here, two boots may share the two cores.
 if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # hwsim_add_kms_boot(BOOT DRIVER SIZE[,OPTS] "TEST=SCENARIO;..." ENV...)
@@ -201,11 +219,16 @@ if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # bochs: xmax/ymax bound the EDID's modes (up to 1920x1080 for the hd scenario); vgamem=32M:
   # the default 16 MB cannot hold the two 1920x1080 buffers a page flip needs (docs/hwsim.md).
   set(bochs_hd 320x240,xmax=1920,ymax=1080,vgamem=32M)
-  hwsim_add_kms_boot(bochs bochs ${bochs_hd} "kms_bochs_atomic=screen;kms_badmode=badmode;kms_master=master")
-  hwsim_add_kms_boot(legacy bochs ${bochs_hd} "kms_bochs_legacy=screen-legacy;kms_bochs_1080p=hd")
-  # With a second device, bochs with its default 16 MB of vgamem (loaded only by the enomem
-  # scenario, after fail, as card1): 1920x1080's first page flip gets ENOMEM.
-  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail;kms_bochs_enomem=enomem"
+  # One full player start a boot (badmode's two refusals are short): two made the boots 36-48 s on
+  # a quiet host (a start is 6-13 s of guest time, the boot and the modules 6-9 s); one is 20-28 s.
+  hwsim_add_kms_boot(bochs bochs ${bochs_hd} "kms_bochs_atomic=screen;kms_badmode=badmode")
+  hwsim_add_kms_boot(master bochs ${bochs_hd} "kms_master=master")
+  hwsim_add_kms_boot(legacy bochs ${bochs_hd} "kms_bochs_legacy=screen-legacy")
+  hwsim_add_kms_boot(hd bochs ${bochs_hd} "kms_bochs_1080p=hd")
+  hwsim_add_kms_boot(virtio virtio-gpu 320x240 "kms_virtio_atomic=fail")
+  # virtio-gpu as card0 and a second device, bochs with its default 16 MB of vgamem (loaded only
+  # by the enomem scenario, as card1): 1920x1080's first page flip gets ENOMEM.
+  hwsim_add_kms_boot(enomem virtio-gpu 320x240 "kms_bochs_enomem=enomem"
                      HWSIM_KMS_EXTRA_DEVICE=bochs-display,xres=320,yres=240,xmax=1920,ymax=1080)
   # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.1-2.6 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
@@ -221,13 +244,16 @@ if(DRM_FOUND)
 endif()
 
 # evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a
-# PowerMate, read by `panolight run --input evdev:name=...`; both in one boot (uinput loaded once).
+# PowerMate, read by `panolight run --input evdev:name=...`.
 if(EVDEV_FOUND)
   add_executable(hwsim_uinput_knob hwsim_uinput_knob.cpp)
   target_compile_features(hwsim_uinput_knob PRIVATE cxx_std_20)
   target_link_libraries(hwsim_uinput_knob PRIVATE pl_warnings)
-  hwsim_add_boot(evdev "evdev_rotary=rotary;evdev_powermate=powermate"
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_host.sh --record @WORK@ @SCENARIOS@
-            -- ${CMAKE_CURRENT_SOURCE_DIR}/evdev_run.sh @SCENARIOS@
-    ENV HWSIM_UINPUT_KNOB=$<TARGET_FILE:hwsim_uinput_knob>)
+  # One boot a type: both in one boot took 50-80 s (two player starts).
+  foreach(type rotary powermate)
+    hwsim_add_boot(evdev_${type} "evdev_${type}=${type}"
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_host.sh --record @WORK@ @SCENARIOS@
+              -- ${CMAKE_CURRENT_SOURCE_DIR}/evdev_run.sh @SCENARIOS@
+      ENV HWSIM_UINPUT_KNOB=$<TARGET_FILE:hwsim_uinput_knob>)
+  endforeach()
 endif()

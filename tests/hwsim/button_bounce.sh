@@ -71,21 +71,33 @@ done
 # drops the rest, so the last edge the backend sees (the 16th) says "released" while the line is
 # pressed: only the read at the window's end gets it right. (v2: a 1024-event buffer and the
 # kernel's own debounce; nothing is lost, the click must still be one.)
-events="$work/button-bounce-stall.jsonl"
-"$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
-  --busy-ms 600 --duration-ms 60000 > "$events" 2> "$work/button-bounce-stall-reader.log" &
-pid=$!
-hwsim_wait_line_used "$label" ENC_SW 20
-sleep 1
-for k in 1 2; do
-  "$drv" --label "$label" --edge-us 80 --bounce-exact 12 press wait 1500 release > /dev/null
-  sleep 1.5
+# The same guard as above: a press whose 25 edges the driver could not write with gaps inside the
+# debounce window (QEMU descheduled) is a second press to any debouncer; the likely cause of the 3
+# presses for 2 clicks seen once at load 12 beside another GPIO guest (this phase had no such
+# guard; not reproduced). Such a run is run again.
+for attempt in 1 2 3; do
+  events="$work/button-bounce-stall.jsonl"
+  "$reader" --input "gpio:chip=$label,a=ENC_A,b=ENC_B,sw=ENC_SW,debounce_us=$debounce_us" --events \
+    --busy-ms 600 --duration-ms 60000 > "$events" 2> "$work/button-bounce-stall-reader.log" &
+  pid=$!
+  hwsim_wait_line_used "$label" ENC_SW 20
+  sleep 1
+  stretched=0
+  for k in 1 2; do
+    out=$("$drv" --label "$label" --edge-us 80 --bounce-exact 12 press wait 1500 release)
+    gap=$(echo "$out" | sed -n 's/.*max_bounce_gap_us=\([0-9]*\).*/\1/p')
+    [ "${gap:-0}" -lt "$stretch_limit_us" ] || stretched=$((stretched + 1))
+    sleep 1.5
+  done
+  kill -TERM "$pid"
+  status=0
+  wait "$pid" || status=$?
+  cat "$work/button-bounce-stall-reader.log" >&2
+  [ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
+  [ "$stretched" = 0 ] && break
+  hwsim_note "stalled 600 ms, attempt $attempt: $stretched of 2 clicks' bounce had a gap >= $stretch_limit_us us of guest time (QEMU descheduled); again"
 done
-kill -TERM "$pid"
-status=0
-wait "$pid" || status=$?
-cat "$work/button-bounce-stall-reader.log" >&2
-[ "$status" = 0 ] || hwsim_fail "hwsim_input_events failed"
+[ "$stretched" = 0 ] || hwsim_fail "stalled 600 ms: the driver could not deliver a bounce inside the debounce window in 3 attempts (host overloaded)"
 lost_sw=$(grep -c 'an edge was lost below us' "$work/button-bounce-stall-reader.log" || true)
 summary=$(tail -n 1 "$events")
 if echo "$summary" | grep -q '"presses":2,"releases":2,'; then

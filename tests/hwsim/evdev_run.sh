@@ -23,14 +23,16 @@ run_type() { # TYPE, in work=$HWSIM_WORK/TYPE (hwsim_run_scenarios)
   hwsim_write_scene "$work/scene.toml"
   case "$type" in
     rotary) first=rotary-rel-x second=rotary-dial name=rotary middle=() plateaus=0,1:az,6:az,4:az,5:az,7:az ;;
-    powermate) first=powermate second=powermate name=PowerMate middle=(click wait 800 turn 3 wait 800)
+    powermate) first=powermate second=powermate name=PowerMate middle=(click wait 800 turn 3 wait-file "$work/at8")
                plateaus=0,1:az,6:az,4:az,5:az,8:el,10:el ;;
     *) hwsim_fail "evdev_run.sh: unknown type '$type'" ;;
   esac
-  rm -f "$trace" "$work/go" "$work/go2" "$work/done"
-  "$knob" --type "$first" plug wait-file "$work/go" turn 1 wait-file "$work/go2" turn 5 wait 800 turn -2 wait 800 \
-    expect-grabbed wait 800 "${middle[@]}" unplug wait 500 type "$second" plug turn 2 wait-file "$work/done" \
-    > "$work/knob.txt" 2>&1 &
+  rm -f "$trace" "$work"/go "$work"/at* "$work/done"
+  # Each plateau is held until the trace shows it for $hold s (hold_plateau): fixed waits of 800 ms
+  # left the 4 under check_trace.py's 0.3 s once at load 13 (frames of 0.3-0.6 s under TCG).
+  "$knob" --type "$first" plug wait-file "$work/go" turn 1 wait-file "$work/at1" turn 5 wait-file "$work/at6" \
+    turn -2 wait-file "$work/at4" expect-grabbed wait-file "$work/at5" "${middle[@]}" unplug wait 500 \
+    type "$second" plug turn 2 wait-file "$work/done" > "$work/knob.txt" 2>&1 &
   knob_pid=$!
   for i in $(seq 1 600); do grep -q "^plug: '" "$work/knob.txt" 2>/dev/null && break; sleep 0.05; done
   grep -q "^plug: '" "$work/knob.txt" || hwsim_fail "the uinput knob did not appear: $(tail -n 2 "$work/knob.txt")"
@@ -40,14 +42,17 @@ run_type() { # TYPE, in work=$HWSIM_WORK/TYPE (hwsim_run_scenarios)
   HWSIM_APP_PID=$pid HWSIM_APP_LOG="$work/run.log"
   trap 'touch "$work/done"; kill "$pid" "$knob_pid" 2>/dev/null || true' EXIT
   hwsim_wait_trace_frames "$trace" 240
-  sleep 1
+  # check_trace.py counts a value held >= 0.3 s of trace time (--min-plateau-s); the knob turns on
+  # once the trace has held the last one 0.4 s, so every plateau is one whatever the frame times.
+  hold=0.4
+  hwsim_wait_trace_plateau "$trace" 0 "$hold" 30
   touch "$work/go"
-  hwsim_wait_trace_detents "$trace" 1 30 # the first recompute runs cold code
-  sleep 0.6
-  touch "$work/go2"
-  final=${plateaus##*,}; final=${final%%:*}
-  hwsim_wait_trace_detents "$trace" "$final" 40
-  sleep 0.6
+  pl=${plateaus#0,}
+  for at in ${pl//,/ }; do
+    at=${at%%:*}
+    hwsim_wait_trace_plateau "$trace" "$at" "$hold" 40 # the first recompute runs cold code
+    touch "$work/at$at"
+  done
   hwsim_stop_app
   status=$hwsim_app_status
   trap - EXIT
