@@ -93,13 +93,18 @@ endfunction()
 # and ctest -j2 starts the shared boots' fixtures first (they are dependencies; COST does not
 # change that, tried). ctest orders by dependency depth, deepest first, so the chain is made one:
 # each GPIO test DEPENDS on the one before (an order only: a failed test does not stop the next).
-# Its head then starts at once and the chain runs beside everything else, on one core.
+# Its head then starts at once and the chain runs beside everything else, on one core. Within a
+# depth ctest starts the higher COST first (a COST set here wins over its measured times): COST 1000
+# puts each chain test ahead of the fixtures at its depth, and hwsim.out_of_tree (below) DEPENDS on
+# the chain's last test, so that no chain test sits at depth 0 behind the fixtures at depth 1 (seen:
+# v2.run_gpio started last, 44 s with one core idle).
 set_property(GLOBAL PROPERTY hwsim_gpio_chain_last "")
 function(hwsim_chain_gpio test)
   get_property(last GLOBAL PROPERTY hwsim_gpio_chain_last)
   if(last)
     set_property(TEST ${test} APPEND PROPERTY DEPENDS ${last})
   endif()
+  set_tests_properties(${test} PROPERTIES COST 1000)
   set_property(GLOBAL PROPERTY hwsim_gpio_chain_last ${test})
 endfunction()
 
@@ -241,6 +246,10 @@ endif()
 if(DRM_FOUND)
   add_test(NAME hwsim.out_of_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree.sh)
   set_tests_properties(hwsim.out_of_tree PROPERTIES LABELS hwsim TIMEOUT 180 ENVIRONMENT "${hwsim_env}")
+  get_property(last GLOBAL PROPERTY hwsim_gpio_chain_last)
+  if(last) # after the GPIO chain, so that its last test is not at depth 0 (hwsim_chain_gpio)
+    set_property(TEST hwsim.out_of_tree APPEND PROPERTY DEPENDS ${last})
+  endif()
 endif()
 
 # evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a
