@@ -84,28 +84,27 @@ function(hwsim_add_test name script kind)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${script})
   set_tests_properties(hwsim.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_${kind} TIMEOUT 450
                        ENVIRONMENT "${hwsim_env}")
-  if(kind STREQUAL gpio)
-    hwsim_chain_gpio(hwsim.${name})
-  endif()
+  hwsim_chain(${kind} hwsim.${name})
 endfunction()
 
-# The GPIO lock's tests are the lane's critical chain (seven tests one after the other, 200-285 s),
-# and ctest -j2 starts the shared boots' fixtures first (they are dependencies; COST does not
-# change that, tried). ctest orders by dependency depth, deepest first, so the chain is made one:
-# each GPIO test DEPENDS on the one before (an order only: a failed test does not stop the next).
-# Its head then starts at once and the chain runs beside everything else, on one core. Within a
-# depth ctest starts the higher COST first (a COST set here wins over its measured times): COST 1000
-# puts each chain test ahead of the fixtures at its depth, and hwsim.out_of_tree (below) DEPENDS on
-# the chain's last test, so that no chain test sits at depth 0 behind the fixtures at depth 1 (seen:
-# v2.run_gpio started last, 44 s with one core idle).
-set_property(GLOBAL PROPERTY hwsim_gpio_chain_last "")
-function(hwsim_chain_gpio test)
-  get_property(last GLOBAL PROPERTY hwsim_gpio_chain_last)
+# hwsim_chain(gpio|hid TEST): each lock's tests run one after the other anyway; the GPIO ones are
+# the lane's critical chain (seven, 200-285 s). ctest -j2 starts the deepest dependencies first, so
+# the boots' fixtures went first and the chain after them (COST alone does not change that, tried).
+# Each test of a lock now DEPENDS on the one before (an order only: a failed test does not stop
+# the next), so the chain's head starts at once and the chain runs beside the boots. Within a
+# depth ctest starts the higher COST first (a COST set here wins over the measured times): COST
+# 1000 puts a chain test ahead of the fixtures at its depth, and hwsim.out_of_tree (below) DEPENDS
+# on each chain's last test, so that none sits at depth 0 behind the fixtures at depth 1 (seen:
+# v2.run_gpio started last, 44 s with one core idle; then the three HID tests, 63 s).
+set_property(GLOBAL PROPERTY hwsim_chain_last_gpio "")
+set_property(GLOBAL PROPERTY hwsim_chain_last_hid "")
+function(hwsim_chain kind test)
+  get_property(last GLOBAL PROPERTY hwsim_chain_last_${kind})
   if(last)
     set_property(TEST ${test} APPEND PROPERTY DEPENDS ${last})
   endif()
   set_tests_properties(${test} PROPERTIES COST 1000)
-  set_property(GLOBAL PROPERTY hwsim_gpio_chain_last ${test})
+  set_property(GLOBAL PROPERTY hwsim_chain_last_${kind} ${test})
 endfunction()
 
 # Stand-ins: the kernel paths themselves, read with libgpiod's gpiomon and with hidapi.
@@ -173,7 +172,7 @@ if(PANOLIGHT_HWSIM_GPIOD2_PREFIX AND GPIOD_FOUND AND GPIOD_VERSION VERSION_LESS 
     # for 2 clicks) with v2.button_bounce beside it (docs/hwsim.md): taken back, cause not proven.
     set_tests_properties(hwsim.v2.${name} PROPERTIES LABELS hwsim RESOURCE_LOCK hwsim_timing_gpio TIMEOUT 450
                          FIXTURES_REQUIRED hwsim_gpiod2 ENVIRONMENT "${v2_env}")
-    hwsim_chain_gpio(hwsim.v2.${name})
+    hwsim_chain(gpio hwsim.v2.${name})
   endfunction()
   hwsim_add_v2_test(input_gpio input_gpio.sh)
   hwsim_add_v2_test(button_bounce button_bounce.sh)
@@ -246,10 +245,12 @@ endif()
 if(DRM_FOUND)
   add_test(NAME hwsim.out_of_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree.sh)
   set_tests_properties(hwsim.out_of_tree PROPERTIES LABELS hwsim TIMEOUT 180 ENVIRONMENT "${hwsim_env}")
-  get_property(last GLOBAL PROPERTY hwsim_gpio_chain_last)
-  if(last) # after the GPIO chain, so that its last test is not at depth 0 (hwsim_chain_gpio)
-    set_property(TEST hwsim.out_of_tree APPEND PROPERTY DEPENDS ${last})
-  endif()
+  foreach(kind gpio hid) # after both chains, so that their last tests are not at depth 0 (hwsim_chain)
+    get_property(last GLOBAL PROPERTY hwsim_chain_last_${kind})
+    if(last)
+      set_property(TEST hwsim.out_of_tree APPEND PROPERTY DEPENDS ${last})
+    endif()
+  endforeach()
 endif()
 
 # evdev knobs through the real kernel: uinput devices playing the rotary-encoder driver and a

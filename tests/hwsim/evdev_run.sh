@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # evdev_run.sh TYPE[,TYPE...] (hwsim guest): `panolight run --input evdev:name=...` on a uinput
-# device that plays a knob's kernel driver (hwsim_uinput_knob). The types share one boot (and one
+# device that plays a knob's kernel driver (hwsim_uinput_knob). Types given together share one boot (and one
 # uinput load; tests/hwsim/scenarios_host.sh is the host side, one CTest test a type): each runs in
 # $HWSIM_WORK/TYPE and leaves guest-status, guest.log and check-args. TYPE rotary, the rotary-encoder driver's
 # REL_X, unplugged and plugged back as its REL_DIAL variant (linux,axis); or powermate, a Griffin
 # PowerMate's REL_DIAL + BTN_0, unplugged and plugged back. The knob turns 1, 5, -2; then a second
 # reader checks that the player holds the device grabbed (EVIOCGRAB: busy, and it sees nothing of
 # one more step); the PowerMate clicks (axis -> elevation) and turns 3; unplug, 0.5 s, plug, turn 2.
+# Each turn waits until the player's trace has held the value before it 0.4 s (hwsim_wait_trace_plateau).
 # check_trace.py (on the host): the detents plateaus and axes, one disconnect shorter than the
 # unplug + 1 s. Needs PANOLIGHT_BIN, HWSIM_UINPUT_KNOB.
 set -euo pipefail
