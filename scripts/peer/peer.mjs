@@ -28,8 +28,8 @@ const hfovDeg = (size) => 2 * Math.atan(Math.tan(VFOV_DEG * Math.PI / 360) * siz
 // takes SwiftShader; the renderer string is checked after every launch.
 const ANGLE_FLAGS = ['--use-gl=angle', '--use-angle=gl-egl', '--ignore-gpu-blocklist'];
 const BROWSER_VIEWERS = {
-  pannellum: { page: '/pannellum.html', label: 'Pannellum' },
-  marzipano: { page: '/marzipano.html', label: 'Marzipano' },
+  pannellum: { label: 'Pannellum' }, // page.html?viewer=pannellum
+  marzipano: { label: 'Marzipano' },
 };
 const YAW_DEG_PER_S = 30;     // the view turns this fast on both sides (panolight: [demo] pan_deg_per_s)
 const CLK_TCK = Number(execFileSync('getconf', ['CLK_TCK']).toString().trim()) || 100;
@@ -159,9 +159,10 @@ function startServer(imagePath) {
   const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css',
     '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.png': 'image/png' };
   const routes = {
-    '/pannellum.html': path.join(here, 'page.html'),
-    '/marzipano.html': path.join(here, 'marzipano.html'),
-    '/peer_page.js': path.join(here, 'peer_page.js'), // what both pages share
+    '/page.html': path.join(here, 'page.html'), // one page; ?viewer= picks the viewer's part
+    '/peer_page.js': path.join(here, 'peer_page.js'), // what both viewers share
+    '/viewer_pannellum.js': path.join(here, 'viewer_pannellum.js'),
+    '/viewer_marzipano.js': path.join(here, 'viewer_marzipano.js'),
     '/peer_page.css': path.join(here, 'peer_page.css'),
     '/pannellum/pannellum.js': path.join(modules, 'pannellum', 'build', 'pannellum.js'),
     '/pannellum/pannellum.css': path.join(modules, 'pannellum', 'build', 'pannellum.css'),
@@ -228,8 +229,8 @@ async function measureBrowser(args, port, runIndex, viewerName, size) {
     const page = context.pages()[0] || await context.newPage();
     const consoleErrors = [];
     page.on('pageerror', (e) => consoleErrors.push(String(e)));
-    const query = `hfov=${hfovDeg(size).toFixed(3)}&vfov=${VFOV_DEG}&width=${args.imageSize.width}`;
-    await page.goto(`http://127.0.0.1:${port}${viewer.page}?${query}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
+    const query = `viewer=${viewerName}&hfov=${hfovDeg(size).toFixed(3)}&vfov=${VFOV_DEG}&width=${args.imageSize.width}`;
+    await page.goto(`http://127.0.0.1:${port}/page.html?${query}`, { waitUntil: 'domcontentloaded', timeout: 60000 });
     await page.waitForFunction(() => window.peer && (window.peer.first_frame_at || window.peer.error),
       null, { timeout: 90000, polling: 10 });
     const atFirst = sampleTree(process.pid, false);

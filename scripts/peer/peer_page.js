@@ -1,13 +1,14 @@
-// peer_page.js: what both kiosk pages (page.html: Pannellum, marzipano.html: Marzipano) hand to
-// peer.mjs, so that the two viewers are measured by the same code: the clock, the query, window.peer,
-// window.peerLoaded() (a viewer's "image drawn" moment) and window.peerGlInfo(). Each page adds
-// only its viewer and its window.peerRotate().
+// peer_page.js: what page.html hands to peer.mjs for both viewers (viewer_pannellum.js,
+// viewer_marzipano.js), so that the two are measured by the same code: the clock, the query,
+// window.peer, window.peerLoaded() (a viewer's "image drawn" moment), window.peerGlInfo(), and the
+// loading of the viewer that ?viewer= names. Each viewer's part adds only its viewer and its
+// window.peerRotate().
 'use strict';
 
 // Epoch milliseconds, the same clock as the driver's performance.timeOrigin + performance.now().
 function epochMs() { return performance.timeOrigin + performance.now(); }
 
-// The page's query (?hfov=, ?vfov=, ?width=), for the viewer the page sets up.
+// The page's query (?viewer=, ?hfov=, ?vfov=, ?width=), for the viewer the page sets up.
 const params = new URLSearchParams(location.search);
 
 window.peer = { script_at: epochMs(), load_at: null, first_frame_at: null, error: null };
@@ -33,3 +34,32 @@ window.peerGlInfo = function () {
     max_texture_size: gl.getParameter(gl.MAX_TEXTURE_SIZE),
   };
 };
+
+// The viewer the query names (?viewer=): its stylesheet, its library, then its part of the page.
+// Scripts added with async = false run in the order they were added, after this one.
+const VIEWERS = {
+  pannellum: { title: 'Pannellum', css: ['/pannellum/pannellum.css'], js: ['/pannellum/pannellum.js', '/viewer_pannellum.js'] },
+  marzipano: { title: 'Marzipano', css: [], js: ['/marzipano/marzipano.js', '/viewer_marzipano.js'] },
+};
+(function loadViewer() {
+  const name = params.get('viewer');
+  const viewer = VIEWERS[name];
+  if (!viewer) {
+    window.peer.error = `unknown viewer '${name}' (?viewer=${Object.keys(VIEWERS).join(' or ')})`;
+    return;
+  }
+  document.title = 'panolight peer: ' + viewer.title;
+  for (const href of viewer.css) {
+    const link = document.createElement('link');
+    link.rel = 'stylesheet';
+    link.href = href;
+    document.head.appendChild(link);
+  }
+  for (const src of viewer.js) {
+    const script = document.createElement('script');
+    script.src = src;
+    script.async = false;
+    script.onerror = () => { window.peer.error = `cannot load ${src}`; };
+    document.head.appendChild(script);
+  }
+})();
