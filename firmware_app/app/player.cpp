@@ -114,8 +114,7 @@ bool open_inputs(const InputConfig& config, const Display& display, int64_t orig
     if (choice.backend == "auto") {
         const AutoChoice found = choose_auto_input(list_input_devices("/", real_device_probe()));
         PL_INFO("%s", found.message.c_str());
-        // The found knob's spec, through the same key tables as --input.
-        if (!found.spec.empty() && !parse_input_choice(found.spec, &choice, error)) return false;
+        if (!found.choice.backend.empty()) choice = found.choice;
     }
     if (choice.backend == "none" || (choice.backend == "auto" && std::string(display.name()) != "x11")) return true;
     if (choice.backend == "auto") choice = bare_input_choice("keyboard");

@@ -303,7 +303,12 @@ AutoChoice choose_auto_input(const std::vector<FoundDevice>& devices) {
                     (knobs.size() > 1 ? " and " + std::to_string(knobs.size() - 1) + " more" : "");
         return c;
     }
-    c.spec = best.spec;
+    std::string error;
+    if (!parse_input_choice(best.spec, &c.choice, &error)) { // a lister's spec the key tables refuse: a bug here
+        c.choice = InputChoice();
+        c.message = "input auto: " + label(best) + ": its spec '" + best.spec + "' is refused: " + error;
+        return c;
+    }
     c.message = "input auto: took " + best.spec + ", " + label(best);
     if (knobs.size() == 1) {
         c.message += ": the only knob found";

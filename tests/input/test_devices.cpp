@@ -157,9 +157,19 @@ TEST_F(FakeTree, GpioChipsWithLabelsLineNamesAndASpec) {
     EXPECT_EQ(gpio[1].rank, KnobRank::none);
 }
 
+// The Surface Dial of the fake tree, as `--input hid:vid=0x045e,pid=0x091b,usage=radial` reads it.
+InputChoice dial_choice() {
+    InputChoice d = bare_input_choice("hid");
+    d.hid.vid = 0x045e;
+    d.hid.pid = 0x091b;
+    d.hid.kind = HidKnobKind::radial;
+    return d;
+}
+
 TEST_F(FakeTree, AutoTakesTheBestKnobAndSaysWhy) {
     const AutoChoice c = choose_auto_input(list_input_devices(root.string(), probe()));
-    EXPECT_EQ(c.spec, "hid:vid=0x045e,pid=0x091b,usage=radial");
+    EXPECT_EQ(c.choice, dial_choice());
+    EXPECT_EQ(input_spec_string(c.choice), "hid:vid=0x045e,pid=0x091b,usage=radial"); // the spec it names
     EXPECT_NE(c.message.find("input auto: took hid:vid=0x045e,pid=0x091b,usage=radial, /dev/hidraw0"), std::string::npos)
         << c.message;
     EXPECT_NE(c.message.find("of 6 knobs, a HID radial controller ranks before a dial (REL_DIAL)"), std::string::npos)
@@ -170,7 +180,10 @@ TEST_F(FakeTree, AutoTakesTheBestKnobAndSaysWhy) {
     // The Dial refused: the PowerMate is next; the Dial is said to be unusable.
     refuse["/dev/hidraw0"] = "permission denied";
     const AutoChoice c2 = choose_auto_input(list_input_devices(root.string(), probe()));
-    EXPECT_EQ(c2.spec, "evdev:name=Griffin PowerMate");
+    InputChoice powermate = bare_input_choice("evdev");
+    powermate.evdev.name = "Griffin PowerMate";
+    EXPECT_EQ(c2.choice, powermate);
+    EXPECT_EQ(input_spec_string(c2.choice), "evdev:name=Griffin PowerMate");
     EXPECT_NE(c2.message.find("permission denied"), std::string::npos) << c2.message;
 }
 
@@ -180,15 +193,15 @@ TEST_F(FakeTree, AutoWithExactlyOneKnob) {
     fs::remove_all(root / "dev/gpiochip1");
     fs::remove_all(root / "sys/class/hidraw/hidraw1");
     const AutoChoice c = choose_auto_input(list_input_devices(root.string(), probe()));
-    EXPECT_EQ(c.spec, "hid:vid=0x045e,pid=0x091b,usage=radial");
+    EXPECT_EQ(c.choice, dial_choice());
     EXPECT_NE(c.message.find(": the only knob found"), std::string::npos) << c.message;
     refuse["/dev/hidraw0"] = "in use";
     const AutoChoice none = choose_auto_input(list_input_devices(root.string(), probe()));
-    EXPECT_EQ(none.spec, "");
+    EXPECT_EQ(none.choice, InputChoice());
     EXPECT_NE(none.message.find("no knob can be opened: /dev/hidraw0"), std::string::npos) << none.message;
     fs::remove_all(root / "sys/class/hidraw");
     const AutoChoice empty = choose_auto_input(list_input_devices(root.string(), probe()));
-    EXPECT_EQ(empty.spec, "");
+    EXPECT_EQ(empty.choice, InputChoice());
     EXPECT_NE(empty.message.find("no knob found"), std::string::npos);
 }
 

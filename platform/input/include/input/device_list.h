@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <vector>
+#include "input/backend_keys.h"
 
 namespace pl {
 
@@ -67,11 +68,12 @@ std::vector<FoundDevice> list_evdev_knobs(const std::string& root, const DeviceP
 std::vector<FoundDevice> list_input_devices(const std::string& root, const DeviceProbe& probe);
 
 struct AutoChoice {
-    std::string spec;    // "" when there is no knob
+    InputChoice choice;  // the knob's backend and settings; backend "" when there is no knob
     std::string message; // one line: which one and why (or why none)
 };
 // Picks the knob for `--input auto`: usable ones (they open) before others, then by KnobRank,
-// then by node; an evdev device that is the same as a listed hidraw one counts once.
+// then by node; an evdev device that is the same as a listed hidraw one counts once. The choice
+// is the knob's spec (what `panolight devices` prints) read through the key tables of --input.
 AutoChoice choose_auto_input(const std::vector<FoundDevice>& devices);
 
 } // namespace pl
