@@ -20,6 +20,9 @@ struct RawImage {
     int channels = 0;
     SampleKind kind = SampleKind::u8;
     std::vector<unsigned char> bytes; // width * height * channels samples, host byte order
+    // u8, 4 channels, every alpha 255: the bytes are the Image's RGBA as they stand (the library
+    // expanded them), so no loop of ours touches each pixel (a 4096-wide panorama is 8M pixels).
+    bool opaque_rgba = false;
 };
 
 // The header's size against the caps: checked before any pixel memory or the plugin.
@@ -63,6 +66,7 @@ struct DecodeReport {
     bool needs_oiio = false;            // a kind the plugin decodes (CMYK JPEG, PNG with alpha)
     bool no_memory = false;             // the pixel buffer could not be had
     bool in_pixels = false;             // where the library stopped, when it did: pixels, else the header
+    bool opaque_rgba = false;           // the library wrote RGBA with alpha 255 (RawImage::opaque_rgba)
     char message[256] = {};             // the library's text, when it stopped
 };
 // true: the read ran to its end (pixels read, or too_big / needs_oiio / no_memory set); false:

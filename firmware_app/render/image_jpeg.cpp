@@ -1,7 +1,7 @@
 // image_jpeg.cpp: JPEG in through libjpeg-turbo directly, with the settings OpenImageIO 2.4 uses
-// (the library's defaults: islow DCT, fancy upsampling, YCbCr -> RGB, gray stays one channel, no
-// EXIF rotation), so the samples are the same. CMYK/YCCK files go to the plugin (OpenImageIO
-// converts those itself). As in OpenImageIO, a warning (e.g. "Premature end of JPEG file", which
+// (the library's defaults: islow DCT, fancy upsampling, YCbCr -> RGB, no EXIF rotation), so the
+// samples are the same; they come out as RGBA (gray replicated, alpha 255), the Image's layout.
+// CMYK/YCCK files go to the plugin (OpenImageIO converts those itself). As in OpenImageIO, a warning (e.g. "Premature end of JPEG file", which
 // libjpeg would otherwise pad over with gray) fails the file. libjpeg reports errors through
 // error_exit, which longjmp()s back into run_jpeg_read: a C-style frame holding no object with a
 // destructor. What the read found goes back in a DecodeReport (image_codecs.h); decode_file()
@@ -62,6 +62,12 @@ bool run_jpeg_read(JpegReadJob* job, jpeg_decompress_struct* cinfo, FILE* file) 
     } else if (space == JCS_CMYK || space == JCS_YCCK || (cinfo->num_components != 1 && cinfo->num_components != 3)) {
         r->needs_oiio = true;
     } else {
+        // Gray, YCbCr and RGB files straight to RGBA (alpha 255): libjpeg-turbo's own converters,
+        // the same samples as its RGB or gray output (ImageDecoders checks it against OIIO).
+        if (space == JCS_GRAYSCALE || space == JCS_YCbCr || space == JCS_RGB) {
+            cinfo->out_color_space = JCS_EXT_RGBA;
+            r->opaque_rgba = true;
+        }
         jpeg_start_decompress(cinfo);
         r->channels = cinfo->output_components;
         r->kind = SampleKind::u8;

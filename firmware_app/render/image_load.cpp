@@ -128,7 +128,13 @@ Format sniff(const std::string& path) {
 }
 
 // To 8-bit RGBA as documented in image_load.h.
-void to_rgba(const RawImage& raw, double exposure, Image* out) {
+void to_rgba(RawImage&& raw, double exposure, Image* out) {
+    if (raw.opaque_rgba) {
+        out->width = raw.width;
+        out->height = raw.height;
+        out->rgba = std::move(raw.bytes);
+        return;
+    }
     const size_t pixels = size_t(raw.width) * size_t(raw.height);
     const int channels = raw.channels;
     out->width = raw.width;
@@ -201,6 +207,7 @@ Decoded decode_file(DecodeRead read, const std::string& path, const ImageLoadOpt
     out->height = int(r.height);
     out->channels = r.channels;
     out->kind = r.kind;
+    out->opaque_rgba = r.opaque_rgba;
     return Decoded::ok;
 }
 
@@ -234,7 +241,7 @@ bool load_image_with(const std::string& path, const ImageLoadOptions& options, I
     }
     if (decoded == Decoded::failed) return false;
     if (decoded == Decoded::use_oiio && !decode_with_oiio(path, options, &raw, error)) return false;
-    to_rgba(raw, options.exposure, out);
+    to_rgba(std::move(raw), options.exposure, out);
     return true;
 }
 

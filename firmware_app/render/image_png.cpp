@@ -66,6 +66,11 @@ bool run_png_read(PngReadJob* job, FILE* file) {
         if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
         if (colour == PNG_COLOR_TYPE_GRAY && job->bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
         if (job->bit_depth == 16) png_set_swap(png); // host order (little-endian), as OIIO hands them
+        if (job->bit_depth <= 8) { // 8-bit RGBA with alpha 255 from libpng itself (RawImage::opaque_rgba)
+            if (colour == PNG_COLOR_TYPE_GRAY) png_set_gray_to_rgb(png);
+            png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+            r->opaque_rgba = true;
+        }
         png_set_interlace_handling(png);
         png_read_update_info(png, info);
         r->channels = png_get_channels(png, info);
