@@ -9,6 +9,12 @@ Sections:
                  are exactly the pairs the program lists (PANOLIGHT_LIST_CONTRADICTIONS=1)
   view_clamp     render --view on a cylindrical scene below its extent logs the pitch used,
                  and that pitch draws the same picture without a clamp (argument 4: compare_png)
+  views          render --views: many views in one start, each the bytes of its own render
+
+The sections that draw use the bundled room at 512 columns (small_room): what they check, the
+options and the log lines, the clamp from the scene's top/bottom, batch against single, does not
+depend on the image's size, and each start of a sanitizer build spent most of its time on the
+4096-wide image's buffers (docs/ci.md).
 """
 import concurrent.futures
 import os
@@ -20,6 +26,26 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.join(HERE, "..", "..", "content", "brick_room", "scene.toml")
 MISSING = "/nonexistent/panolight-cli-test"
 failures = []
+
+
+def small_room(work):
+    """The bundled room's scene with its panorama scaled to 512 columns (same projection, top,
+    bottom, room and windows), written once into WORK/small_room; returns its scene.toml."""
+    from PIL import Image
+    room = os.path.join(work, "small_room")
+    scene = os.path.join(room, "scene.toml")
+    os.makedirs(room, exist_ok=True)
+    src = os.path.dirname(SCENE)
+    with open(SCENE) as f:
+        text = f.read()
+    image = re.search(r'^image = "([^"]+)"', text, re.M).group(1)
+    big = Image.open(os.path.join(src, image))
+    big.convert("RGB").resize((512, round(512 * big.height / big.width)), Image.LANCZOS).save(
+        os.path.join(room, image), quality=92)
+    with open(scene + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(scene + ".tmp", scene)
+    return scene
 
 
 def run(args, timeout=120):
@@ -54,7 +80,8 @@ def registered_commands():
 
 def section_flags(work):
     out_png = os.path.join(work, "flags.png")
-    render = ["render", "--scene", SCENE, "--view", "0,0,60", "--size", "16x12", "--out", out_png]
+    scene = small_room(work)
+    render = ["render", "--scene", scene, "--view", "0,0,60", "--size", "16x12", "--out", out_png]
     # -v: debug lines; -q: not even the info line "render: wrote ...". Before the command, right
     # after it, and at the end of its options.
     for flag, want, unwanted in (("-v", "panolight: debug:", None), ("-q", None, "panolight: info:"),
@@ -68,7 +95,7 @@ def section_flags(work):
             check(good, "%s %s the command: %s" % (flag, where, " ".join(argv[:2])), "exit %d, stderr:\n%s" % (rc, err))
     # The issue's case: `panolight run -v ...` as well as `panolight -v run ...`.
     run_args = ["run", "--display", "headless", "--size", "32x24", "--input", "none", "--frames", "1",
-                "--scene", SCENE]
+                "--scene", scene]
     for argv in (["-v"] + run_args, run_args[:1] + ["-v"] + run_args[1:], run_args + ["-v"]):
         rc, _, err = run(argv)
         check(rc == 0 and "panolight: debug:" in err, "run with -v at %d" % argv.index("-v"), "exit %d:\n%s" % (rc, err))
@@ -224,7 +251,7 @@ def section_contradictions(work):
 
 def section_view_clamp(work):
     asked = os.path.join(work, "asked.png")
-    base = ["render", "--scene", SCENE, "--size", "64x48", "--no-light"]
+    base = ["render", "--scene", small_room(work), "--size", "64x48", "--no-light"]
     rc, _, err = run(base + ["--view", "10,-35,80", "--out", asked])
     said = [l for l in lines(err) if "clamped" in l]
     m = re.fullmatch(r"panolight: info: render: --view clamped to the panorama's vertical extent: "
@@ -251,7 +278,7 @@ def section_view_clamp(work):
 def section_views(work):
     """render --views: one start draws every view of the list, each the same bytes as its own
     render; a bad line is refused with the file and line named."""
-    base = ["render", "--scene", SCENE, "--size", "64x48"]
+    base = ["render", "--scene", small_room(work), "--size", "64x48"]
     views = [("10,-5,70", "a.png"), ("200.5,-30,90", "b.png"), ("359,20,50", "c.png")]
     listing = os.path.join(work, "views.txt")
     with open(listing, "w") as f:
