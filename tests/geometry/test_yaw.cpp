@@ -2,7 +2,9 @@
 // turned by yaw shows the same room: its masks are the yaw-0 masks moved by yaw/360 * W columns,
 // for the oracle, the quads method (whose quads are cut at the moved seam) and the paper method.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include "geometry/highlight.h"
 #include "scene/projection.h"
 #include "geometry/raster.h"
@@ -13,11 +15,55 @@ namespace pl {
 namespace {
 
 // mask shifted so that out(i, j) = in((i + s) mod W, j).
+// Each row is two copies: out[0, w - r) = in[r, w) and out[w - r, w) = in[0, r), r = s mod w.
 std::vector<unsigned char> shifted(const std::vector<unsigned char>& in, int w, int h, int s) {
     std::vector<unsigned char> out(in.size());
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) out[size_t(j * w + i)] = in[size_t(j * w + ((i + s) % w + w) % w)];
+    const size_t r = size_t((s % w + w) % w), W = size_t(w);
+    for (size_t j = 0; j < size_t(h); ++j) {
+        const unsigned char* src = in.data() + j * W;
+        unsigned char* dst = out.data() + j * W;
+        std::copy(src + r, src + W, dst);
+        std::copy(src, src + r, dst + (W - r));
+    }
     return out;
+}
+
+// The helpers work a row or eight texels at a time (for the sanitizer stages' time); they must
+// give what the per-texel definitions give, on sparse and dense masks of odd widths.
+TEST(Yaw, MaskHelpersMatchTheirPerTexelDefinitions) {
+    std::mt19937 rng(5);
+    for (int round = 0; round < 40; ++round) {
+        const int w = 1 + int(rng() % 70), h = 1 + int(rng() % 9);
+        const unsigned density = 1 + unsigned(rng() % 100); // percent lit
+        std::vector<unsigned char> a(size_t(w * h)), b(size_t(w * h));
+        for (size_t k = 0; k < a.size(); ++k) {
+            a[k] = rng() % 100 < density ? 255 : 0;
+            b[k] = rng() % 100 < density ? (rng() % 2 ? 255 : 1) : 0;
+        }
+        int64_t both = 0, only_a = 0, only_b = 0, edges = 0;
+        for (size_t k = 0; k < a.size(); ++k) {
+            both += a[k] && b[k];
+            only_a += a[k] && !b[k];
+            only_b += !a[k] && b[k];
+        }
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+                auto lit = [&](int x, int y) { return a[size_t(y * w + x)] != 0; };
+                edges += lit(i, j) && (!lit((i + 1) % w, j) || !lit((i + w - 1) % w, j) || (j > 0 && !lit(i, j - 1)) ||
+                                       (j + 1 < h && !lit(i, j + 1)));
+            }
+        const test::MaskCompare c = test::compare_masks(a, b);
+        EXPECT_EQ(c.both, both);
+        EXPECT_EQ(c.only_a, only_a);
+        EXPECT_EQ(c.only_b, only_b);
+        EXPECT_EQ(test::edge_texels(a, w, h), edges);
+        for (int s : {0, 1, -1, w / 2, -w, w + 3, -2 * w - 5}) {
+            const std::vector<unsigned char> out = shifted(a, w, h, s);
+            for (int j = 0; j < h; ++j)
+                for (int i = 0; i < w; ++i)
+                    ASSERT_EQ(out[size_t(j * w + i)], a[size_t(j * w + ((i + s) % w + w) % w)]) << "shift " << s;
+        }
+    }
 }
 
 TEST(Yaw, ProjectionTurnsTheImageNotTheRoom) {
