@@ -88,6 +88,17 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
     mask.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0);
     const std::vector<Beam> beams = light_beams(scene, light);
     if (beams.empty()) return mask;
+    // beam_contains() per texel, on the beams' planes laid end to end: the same tests in the same
+    // order, without a call and a vector per beam (the oracle runs on every texel; under the
+    // sanitizers those were half its time).
+    struct Span { Face face; size_t first, end; };
+    std::vector<BeamPlane> planes;
+    std::vector<Span> spans;
+    for (const Beam& b : beams) {
+        spans.push_back({b.face, planes.size(), planes.size() + b.planes.size()});
+        planes.insert(planes.end(), b.planes.begin(), b.planes.end());
+    }
+    const BeamPlane* const plane = planes.data();
     // The texel directions of projection.h, with the sines per column and the rows' heights
     // computed once (directions need not be unit for the box exit).
     const PanoramaFrame& frame = scene.panorama.frame;
@@ -113,8 +124,11 @@ std::vector<unsigned char> oracle_mask(const Scene& scene, const Light& light, i
             const BoxExit hit = ray_box_exit(scene.room, dir);
             if (!std::isfinite(hit.t)) continue;
             const glm::dvec3 p = dir * hit.t;
-            for (const Beam& b : beams) {
-                if (beam_contains(b, p, hit.face)) {
+            for (const Span& b : spans) {
+                if (hit.face == b.face) continue;
+                size_t k = b.first;
+                while (k < b.end && !(glm::dot(plane[k].n, p) + plane[k].d < 0.0)) ++k;
+                if (k == b.end) {
                     row[i] = 255;
                     break;
                 }
