@@ -5,7 +5,7 @@
 #   2. the `asan` preset (ASan + UBSan): the suite again, without the hwsim and fuzz lanes;
 #   3. the `tsan` preset (ThreadSanitizer): the same suite as asan;
 #   4. the `fuzz` preset (clang + libFuzzer, -Werror): the whole tree; each fuzz target 60 s on its
-#      corpus, its regressions, and the unit tests of this clang build.
+#      corpus, its regressions, and (in the same ctest) the unit tests of this clang build.
 # Usage: scripts/test.sh [--quick]   (--quick: the default build only)
 # Each stage prints its seconds, and the summary at the end lists them (docs/ci.md).
 set -euo pipefail
