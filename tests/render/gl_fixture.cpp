@@ -120,15 +120,8 @@ Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camer
     EXPECT_TRUE(r.init(ro, &error)) << error;
     EXPECT_TRUE(r.load_panorama(pano, frame, &error)) << error;
     g_sampling_path = r.sampling_path();
-    // A target of its own, so any size works whatever the display's size.
-    GLuint tex = 0, fbo = 0;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-    EXPECT_TRUE(r.draw(fbo, width, height, camera, &error)) << error;
+    const ColorTarget target(width, height);
+    EXPECT_TRUE(r.draw(target.fbo, width, height, camera, &error)) << error;
     out.width = width;
     out.height = height;
     out.rgba.resize(size_t(width) * size_t(height) * 4);
@@ -138,10 +131,22 @@ Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camer
     for (int y = 0; y < height / 2; ++y)
         std::swap_ranges(out.rgba.begin() + ptrdiff_t(y) * width * 4, out.rgba.begin() + ptrdiff_t(y + 1) * width * 4,
                          out.rgba.begin() + ptrdiff_t(height - 1 - y) * width * 4);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteTextures(1, &tex);
     return out;
+}
+
+ColorTarget::ColorTarget(int width, int height) {
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+}
+
+ColorTarget::~ColorTarget() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (tex) glDeleteTextures(1, &tex);
 }
 
 } // namespace pl::test

@@ -33,6 +33,16 @@ int max_difference(const Image& a, const Image& b);
 // The sampling path the last gl_view used (PanoramaRenderer::sampling_path()).
 std::string last_sampling_path();
 
+// An RGBA8 texture of width x height and a framebuffer drawing into it, bound on creation and
+// deleted with the object: a target of the test's own size, whatever the display's size.
+struct ColorTarget {
+    unsigned tex = 0, fbo = 0;
+    ColorTarget(int width, int height);
+    ~ColorTarget();
+    ColorTarget(const ColorTarget&) = delete;
+    ColorTarget& operator=(const ColorTarget&) = delete;
+};
+
 // Renders `pano` through the PanoramaRenderer into a fresh FBO of width x height.
 Image gl_view(const Image& pano, const PanoramaFrame& frame, const Camera& camera, int width, int height,
               int max_texture_size = 0, bool clamp_view = true);

@@ -69,13 +69,8 @@ TEST(ViewLight, CompositeOnlyInsideThePatch) {
     ASSERT_TRUE(r.init(RendererOptions{}, &error)) << error;
     ASSERT_TRUE(r.load_scene(scene, &error)) << error;
     const int w = 320, h = 180;
-    GLuint tex = 0, fbo = 0;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    const ColorTarget target(w, h);
+    const GLuint fbo = target.fbo;
     const Camera cam{-10, -12, 70}; // the wall ahead and the floor: the default sun's patch
     ASSERT_TRUE(r.set_light(std::nullopt, &error)) << error;
     const auto photo = draw(r, fbo, w, h, cam);
@@ -96,15 +91,13 @@ TEST(ViewLight, CompositeOnlyInsideThePatch) {
     }
     EXPECT_GT(brighter, w * h / 50) << "no sun patch in view";
     EXPECT_EQ(changed_outside, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteTextures(1, &tex);
 }
 
 struct LitFixture {
     Scene scene;
     PanoramaRenderer r;
-    GLuint tex = 0, fbo = 0;
+    std::unique_ptr<ColorTarget> target;
+    GLuint fbo = 0;
     int w = 0, h = 0;
     bool open(int width, int height, const char* scene_file = "scene.toml") {
         w = width;
@@ -115,18 +108,9 @@ struct LitFixture {
             ADD_FAILURE() << error;
             return false;
         }
-        glGenTextures(1, &tex);
-        glBindTexture(GL_TEXTURE_2D, tex);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glGenFramebuffers(1, &fbo);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+        target = std::make_unique<ColorTarget>(w, h);
+        fbo = target->fbo;
         return true;
-    }
-    ~LitFixture() {
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        if (fbo) glDeleteFramebuffers(1, &fbo);
-        if (tex) glDeleteTextures(1, &tex);
     }
 };
 
