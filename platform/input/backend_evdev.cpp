@@ -46,24 +46,24 @@ public:
     }
     bool open_device(std::string* error) {
         std::vector<std::string> candidates = config_.path.empty() ? list_event_nodes() : std::vector<std::string>{config_.path};
-        std::string last_error = "no /dev/input/event* device";
+        std::vector<std::string> seen; // what each node was, for the error (evdev_no_match_error)
         for (const std::string& path : candidates) {
             const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
             if (fd < 0) {
-                last_error = path + ": " + std::strerror(errno);
+                seen.push_back(path + ": " + std::strerror(errno));
                 continue;
             }
             libevdev* dev = nullptr;
             if (libevdev_new_from_fd(fd, &dev) < 0) {
                 ::close(fd);
-                last_error = path + ": not an evdev device";
+                seen.push_back(path + ": not an evdev device");
                 continue;
             }
             const char* name = libevdev_get_name(dev);
             if (!config_.name.empty() && (!name || !std::strstr(name, config_.name.c_str()))) {
+                seen.push_back(path + " '" + (name ? name : "") + "'");
                 libevdev_free(dev);
                 ::close(fd);
-                last_error = "no input device whose name contains '" + config_.name + "'";
                 continue;
             }
             if (options_.grab && libevdev_grab(dev, LIBEVDEV_GRAB) < 0)
@@ -73,7 +73,7 @@ public:
             epoll_event ev{};
             ev.events = EPOLLIN;
             if (epoll_ctl(epfd_, EPOLL_CTL_ADD, fd, &ev) != 0) {
-                last_error = path + ": epoll_ctl: " + std::strerror(errno);
+                seen.push_back(path + ": epoll_ctl: " + std::strerror(errno));
                 libevdev_free(dev);
                 ::close(fd);
                 continue;
@@ -92,7 +92,7 @@ public:
             device_name_ = name ? name : "?";
             return true;
         }
-        *error = "evdev: " + last_error;
+        *error = evdev_no_match_error(config_.name, seen);
         return false;
     }
     const char* name() const override { return "evdev"; }

@@ -1,9 +1,26 @@
 // evdev_translate.cpp: the evdev frame state machine (see evdev_translate.h).
 #include "input/evdev_translate.h"
 
+#include <algorithm>
+
 #include <linux/input-event-codes.h>
 
 namespace pl {
+
+std::string evdev_no_match_error(const std::string& want_name, const std::vector<std::string>& seen) {
+    if (seen.empty()) return "evdev: no /dev/input/event* device";
+    if (want_name.empty() && seen.size() == 1) return "evdev: " + seen[0];
+    std::string s = want_name.empty() ? "evdev: no usable input device"
+                                      : "evdev: no input device whose name contains '" + want_name + "'";
+    const size_t shown = std::min<size_t>(seen.size(), 6);
+    s += " (saw ";
+    for (size_t i = 0; i < shown; ++i) {
+        if (i) s += ", ";
+        s += seen[i];
+    }
+    if (seen.size() > shown) s += ", and " + std::to_string(seen.size() - shown) + " more";
+    return s + ")";
+}
 
 namespace {
 // Keys that act as the knob's button; one bit each.

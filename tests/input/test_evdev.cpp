@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <linux/input-event-codes.h>
 
+#include <string>
 #include <tuple>
 
 #include "input/evdev_translate.h"
@@ -16,6 +17,23 @@ void feed(EvdevTranslator* tr, std::initializer_list<std::tuple<uint16_t, uint16
           std::vector<InputEvent>* out) {
     for (const auto& [type, code, value] : evs) tr->feed(type, code, value, t, out);
     tr->feed(EV_SYN, SYN_REPORT, 0, t, out);
+}
+
+TEST(Evdev, NoMatchErrorSaysWhatEachNodeWas) {
+    EXPECT_EQ(evdev_no_match_error("rotary", {}), "evdev: no /dev/input/event* device");
+    EXPECT_EQ(evdev_no_match_error("", {"/dev/input/event3: No such file or directory"}),
+              "evdev: /dev/input/event3: No such file or directory");
+    EXPECT_EQ(evdev_no_match_error("rotary", {"/dev/input/event0 'Power Button'", "/dev/input/event1: Permission denied"}),
+              "evdev: no input device whose name contains 'rotary' (saw /dev/input/event0 'Power Button', "
+              "/dev/input/event1: Permission denied)");
+    EXPECT_EQ(evdev_no_match_error("", {"/dev/input/event0: not an evdev device", "/dev/input/event1: Permission denied"}),
+              "evdev: no usable input device (saw /dev/input/event0: not an evdev device, /dev/input/event1: "
+              "Permission denied)");
+    std::vector<std::string> many;
+    for (int i = 0; i < 9; ++i) many.push_back("/dev/input/event" + std::to_string(i) + " 'kbd'");
+    const std::string e = evdev_no_match_error("knob", many);
+    EXPECT_NE(e.find("event5 'kbd', and 3 more)"), std::string::npos) << e;
+    EXPECT_EQ(e.find("event6"), std::string::npos) << e;
 }
 
 TEST(Evdev, PowerMateDialAndButton) {

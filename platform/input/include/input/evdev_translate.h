@@ -4,12 +4,20 @@
 // (REL_WHEEL) and knobs that send KEY_VOLUMEUP / KEY_VOLUMEDOWN (+ KEY_MUTE / KEY_PLAYPAUSE).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "input/input_event.h"
 #include "input/quadrature.h" // ButtonTracker
 
 namespace pl {
+
+// The backend's one-line error when no event node is the configured knob: what was wanted and
+// what each node was (its name, or why it could not be read), so that a booth operator sees the
+// name to put in `--input evdev:name=...`, or the permission to fix, instead of the last node's
+// verdict alone. `seen`: one entry a node tried ("/dev/input/event0 'Power Button'" or
+// "/dev/input/event3: Permission denied"); the first six are listed.
+std::string evdev_no_match_error(const std::string& want_name, const std::vector<std::string>& seen);
 
 struct EvdevAxisRange {
     bool present = false; // the device reports ABS_X (rotary-encoder without relative-axis)
