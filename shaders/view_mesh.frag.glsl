@@ -34,7 +34,13 @@ void main() {
 #endif
     // s (1 - s): the chord's sag, 0 at the cell's columns; p (1 - p): the parabola between rows.
     vec2 k = vec2(v_tc.z - v_tc.z * v_tc.z, p - p * p);
+#ifdef PL_NO_ROWS
+    // A cylindrical panorama's v is linear in height: kq is 0 on every vertex (view_mesh.h), so
+    // its row term is left out (issue 12's seventh round: 0.3-0.5 ms of a 1080p view on llvmpipe).
+    float t = v_tc.y + kc.x * k.x;
+#else
     float t = v_tc.y + dot(kc, k);
+#endif
 #if defined(PL_PROBE_NO_CORRECTION)
     vec4 colour = PL_TEX(u_photo, v_tc.xy); // bench render's probe: rows off by the sag
 #elif defined(PL_PROBE_NO_TEXTURE)
@@ -47,7 +53,11 @@ void main() {
 #if defined(PL_GLES3) && !defined(PL_PROBE_INTERPOLATED)
     float light = PL_TEX(u_light, vec2(v_lf.x + v_lf.y * v_tc.x, v_lf.z + v_lf.w * t)).r;
 #else
+#ifdef PL_NO_ROWS
+    float light = PL_TEX(u_light, vec2(v_ltc.x, v_ltc.y + v_ltc.z * k.x)).r;
+#else
     float light = PL_TEX(u_light, vec2(v_ltc.x, v_ltc.y + dot(v_ltc.zw, k))).r;
+#endif
 #endif
 #ifdef PL_LIGHT_ALPHA
     colour.rgb = mix(colour.rgb, u_light_colour, clamp(light * u_light_gain, 0.0, 1.0));

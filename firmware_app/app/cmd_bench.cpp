@@ -246,6 +246,7 @@ int run_bench(const BenchArgs& a) {
             rows.push_back({"probe: view, trilinear per row span", probe(ViewProbe::span_trilinear), {}, {}});
             rows.push_back({"probe: view as in the fourth round", probe(ViewProbe::round4), {}, {}});
             rows.push_back({"probe: view, off-screen cells kept", probe(ViewProbe::no_cull), {}, {}});
+            rows.push_back({"probe: view, row term kept", probe(ViewProbe::rows_kept), {}, {}});
         }
         if (lit) {
             rows.push_back({"view + sun patch (still sun)", [&](int i) {

@@ -243,13 +243,16 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     lit_cells_ = 0;
     for (const MeshPiece& piece : mesh.pieces)
         if (piece.lit) lit_cells_ += piece.index_count / 6;
-    const std::string probe = probe_ == ViewProbe::no_row_correction ? "#define PL_PROBE_NO_CORRECTION 1\n"
+    // The cylindrical form has no row term (its kq is 0: view_mesh.h); one program per projection.
+    const bool no_rows = frame.projection == Projection::cylindrical && probe_ != ViewProbe::rows_kept;
+    const std::string defines = std::string(no_rows ? "#define PL_NO_ROWS 1\n" : "") +
+                              (probe_ == ViewProbe::no_row_correction ? "#define PL_PROBE_NO_CORRECTION 1\n"
                               : probe_ == ViewProbe::no_texture      ? "#define PL_PROBE_NO_TEXTURE 1\n"
                               : probe_ == ViewProbe::interpolated_terms || probe_ == ViewProbe::round4
                                   ? "#define PL_PROBE_INTERPOLATED 1\n"
-                                  : "";
-    const GlProgram* plain = program(probe);
-    const GlProgram* lit = light ? program(probe + light_defines(light, composite)) : nullptr;
+                                  : "");
+    const GlProgram* plain = program(defines);
+    const GlProgram* lit = light ? program(defines + light_defines(light, composite)) : nullptr;
     if (!plain || (light && !lit)) {
         *error = build_error_;
         return false;

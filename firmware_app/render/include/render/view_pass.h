@@ -69,6 +69,7 @@ enum class ViewProbe {
     interpolated_terms,  // GLES 3 too interpolates ks, p, kq and the light map's four (GLES 2's form)
     span_trilinear,      // trilinear on every cell of a row span that may minify, not per cell
     round4,              // both
+    rows_kept,           // a cylindrical panorama drawn with the row term too (before the seventh round)
     no_cull,             // every cell of the view's (u, y) range, off-screen ones too (before the sixth round)
 };
 
