@@ -31,6 +31,7 @@ struct BenchArgs {
     std::string what = "render", image, scene = "content/brick_room/scene.toml";
     bool synthetic = false, probes = false, bgra = false;
     int frames = 40;
+    std::string view = "-30,-12,70"; // where the view rows' turn starts, its pitch and fov
 };
 
 struct Target {
@@ -162,6 +163,11 @@ int run_bench(const BenchArgs& a) {
         std::fprintf(stderr, "bench: --frames %d: at least 1\n", a.frames);
         return exit_usage;
     }
+    double view0[3] = {0, 0, 0};
+    if (!parse_doubles(a.view, 3, view0) || view0[2] < 1 || view0[2] > 150) {
+        std::fprintf(stderr, "bench: --view '%s': expected YAW,PITCH,FOV in degrees (fov 1 to 150)\n", a.view.c_str());
+        return exit_usage;
+    }
     DisplayOptions dopt;
     dopt.backend = "headless";
     dopt.width = 64;
@@ -212,7 +218,8 @@ int run_bench(const BenchArgs& a) {
         // The demo's work: the view turning (1 degree a frame, so every frame samples anew) over
         // the sunlit wall and floor ahead; in the full frame the sun moves every frame too.
         auto view = [&](int i) {
-            const Camera cam{-30.0 + double(i % 60), -12.0, 70.0};
+            const Camera asked{view0[0] + double(i % 60), view0[1], view0[2]};
+            const Camera cam = clamp_camera(renderer.frame(), asked, double(w) / double(h));
             if (!renderer.draw(target.fbo, w, h, cam, &draw_error)) ok = false;
         };
         int last_sun = 1; // the still-sun row shows the light the full frame drew last: no redraw
@@ -302,6 +309,9 @@ CommandRun setup_bench(CLI::App& sub) {
     sub.add_option("--frames", a->frames, "Frames per measurement (default 40)");
     sub.add_option("--scene", a->scene, "Scene to view and light (default: the bundled room, from the source tree)");
     sub.add_option("--image", a->image, "A panorama to view instead (cylindrical, top pi/4; no sun rows)");
+    sub.add_option("--view", a->view,
+                   "YAW,PITCH,FOV: the view rows turn 1 degree a frame from YAW at this pitch and fov (default -30,-12,70; "
+                   "clamped as the player clamps it)");
     sub.add_flag("--synthetic", a->synthetic, "View a synthetic 8192x2048 instead (minified: trilinear; no sun rows)");
     sub.add_flag("--bgra", a->bgra,
                  "Blit and view into a BGRA8 framebuffer (the kiosk's XRGB8888 scanout) from a BGRA8 blit source");

@@ -187,8 +187,9 @@ double footprint_bound(const PanoramaTexture& pano, const PanoramaFrame& frame, 
     return alpha * std::max(horizontal, vertical);
 }
 
-// The largest texels a pixel spans in one cell of the mesh (azimuths u0..u1, heights y0..y1), from
-// the footprint's closed form sampled on a 9 x 9 grid over the cell. A pixel at angle theta off
+// Whether some pixel of one cell of the mesh (azimuths u0..u1, heights y0..y1) may span more than
+// `limit` texels, from the footprint's closed form sampled on a 9 x 9 grid over the cell, rows
+// farthest from the horizon first (where it is largest), stopping at the first sample over. A pixel at angle theta off
 // the view axis moves its ray's direction by alpha cos(theta) times the part of `right` (or `up`)
 // across it; in the panorama that is hor = W / (2 pi cos el) texels a radian eastwards and ver =
 // H dv/d el northwards. With dphi the azimuth from the view's and no roll (right is level):
@@ -200,8 +201,8 @@ double footprint_bound(const PanoramaTexture& pano, const PanoramaFrame& frame, 
 // seen through the facet is y / rho); between the grid's points (under 1.5 degrees apart on the
 // bench's cells) the footprint's curvature moves it by well under the 2% the caller allows. Points
 // more than two pixels off the screen are left out (the mesh reaches past the view's edges).
-double cell_footprint_max(const PanoramaTexture& pano, const PanoramaFrame& frame, double alpha,
-                          const CameraRays& rays, int width, int height, double u0, double u1, double y0, double y1) {
+bool cell_minifies(const PanoramaTexture& pano, const PanoramaFrame& frame, double alpha, const CameraRays& rays,
+                   int width, int height, double u0, double u1, double y0, double y1, double limit) {
     const glm::dvec3& forward = rays.forward;
     const glm::dvec3 cx = rays.right / glm::dot(rays.right, rays.right), cy = rays.up / glm::dot(rays.up, rays.up);
     const double lx = 1.0 + 4.0 / width, ly = 1.0 + 4.0 / height;
@@ -218,25 +219,37 @@ double cell_footprint_max(const PanoramaTexture& pano, const PanoramaFrame& fram
     const bool cyl = frame.projection == Projection::cylindrical;
     const double texels_u = pano.width / (2 * kPi);
     const double texels_v = cyl ? pano.height / std::abs(frame.top - frame.bottom) : pano.height / kPi;
-    double worst = 0;
     constexpr int kSamples = 9;
-    for (int j = 0; j < kSamples; ++j) {
+    // The sines and cosines of the grid's azimuths, once (the mesh build called sincos and hypot
+    // for every sample: 4 ms a frame for an equirectangular view 49 degrees down, issue 12's
+    // seventh round); phi = phi_f + dphi by the angle-sum identities.
+    double cds[kSamples], sds[kSamples], sins[kSamples], coss[kSamples];
+    const double cf = std::cos(phi_f), sf = std::sin(phi_f);
+    for (int i = 0; i < kSamples; ++i) {
+        const double dphi = d0 + (d1 - d0) * i / (kSamples - 1);
+        cds[i] = std::cos(dphi);
+        sds[i] = std::sin(dphi);
+        sins[i] = sf * cds[i] + cf * sds[i];
+        coss[i] = cf * cds[i] - sf * sds[i];
+    }
+    const bool down = std::abs(el0) > std::abs(el1);
+    for (int k = 0; k < kSamples; ++k) {
+        const int j = down ? k : kSamples - 1 - k;
         const double el = el0 + (el1 - el0) * j / (kSamples - 1), ce = std::cos(el), se = std::sin(el);
         const double hor = texels_u / ce, ver = cyl ? texels_v / (ce * ce) : texels_v;
         for (int i = 0; i < kSamples; ++i) {
-            const double dphi = d0 + (d1 - d0) * i / (kSamples - 1), cd = std::cos(dphi), sd = std::sin(dphi);
+            const double cd = cds[i], sd = sds[i];
             const double cos_theta = cp * ce * cd + sp * se;
             if (cos_theta <= 0) continue;
-            const double phi = phi_f + dphi;
-            const glm::dvec3 d(ce * std::sin(phi), se, -ce * std::cos(phi));
+            const glm::dvec3 d(ce * sins[i], se, -ce * coss[i]);
             const double w = glm::dot(d, forward);
             if (std::abs(glm::dot(d, cx)) > lx * w || std::abs(glm::dot(d, cy)) > ly * w) continue;
-            const double along_x = std::hypot(hor * cd, ver * se * sd);
-            const double along_y = std::hypot(hor * sp * sd, ver * (sp * se * cd + cp * ce));
-            worst = std::max(worst, alpha * cos_theta * std::max(along_x, along_y));
+            const double ax = hor * cd, bx = ver * se * sd, ay = hor * sp * sd, by = ver * (sp * se * cd + cp * ce);
+            // Squared lengths compared, one square root: no overflow or underflow at these sizes.
+            if (alpha * cos_theta * std::sqrt(std::max(ax * ax + bx * bx, ay * ay + by * by)) > limit) return true;
         }
     }
-    return worst;
+    return false;
 }
 
 // The height where the bound reaches one texel a pixel (0: everywhere above; 1e300: nowhere).
@@ -475,9 +488,9 @@ void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const 
                     continue;
                 }
                 cell_lit.push_back(span_lit && (whole_rect || cell_may_be_lit(frame, *light, cs, us, ys, vs, c, r)));
-                cell_min.push_back(rs.minifies && (span_trilinear || cell_footprint_max(pano, frame, alpha, rays, width, height, us[size_t(c)],
-                                                                     us[size_t(c + 1)], ys[size_t(r)],
-                                                                     ys[size_t(r + 1)]) > 0.98));
+                cell_min.push_back(rs.minifies && (span_trilinear || cell_minifies(pano, frame, alpha, rays, width, height,
+                                                                                us[size_t(c)], us[size_t(c + 1)],
+                                                                                ys[size_t(r)], ys[size_t(r + 1)], 0.98)));
             }
         for (const int kind : {3, 2, 1, 0}) {
             const bool lit = (kind & 2) != 0, minifies = (kind & 1) != 0;
@@ -584,6 +597,10 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     for (size_t i = 0; i < ys.size(); ++i) ycut[i] = std::binary_search(ycuts.begin(), ycuts.end(), ys[i]) ? 1 : 0;
     std::vector<double> vs(ys.size());
     for (size_t i = 0; i < ys.size(); ++i) vs[i] = mesh_v_of_y(frame, ys[i]);
+    // At most every cell of the grid (culling drops some): no reallocation while emitting.
+    const size_t grid_cells = us.size() > 1 && ys.size() > 1 ? (us.size() - 1) * (ys.size() - 1) : 0;
+    mesh.vertices.reserve(4 * grid_cells);
+    mesh.indices.reserve(6 * grid_cells);
     mesh.columns = int(us.size());
     mesh.rows = int(ys.size());
 
