@@ -125,6 +125,11 @@ def section_unknown(work):
     rc, out, err = run(["render", "--frobnicate"])
     check(rc == 2 and len(lines(err)) == 1 and err.startswith("panolight: error: render: "),
           "render --frobnicate: exit 2, one line naming render", "exit %d, stderr:\n%s" % (rc, err))
+    # bench render --view: a bad view is refused before any display opens, in one line naming it.
+    for bad in ("1,2", "0,0,0", "a,b,c"):
+        rc, out, err = run(["bench", "render", "--view", bad])
+        check(rc == 2 and len(lines(err)) == 1 and ("--view '%s'" % bad) in err,
+              "bench render --view %s: exit 2, one line naming --view" % bad, "exit %d, stderr:\n%s" % (rc, err))
 
 
 def contradiction_rows(work):
