@@ -67,6 +67,10 @@ bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double ya
     return r->renderer.draw(fbo, w, h, cam, error);
 }
 
+int frame_renderer_warm_up(FrameRenderer* r, unsigned fbo, int w, int h, std::string* error) {
+    return r->renderer.warm_up(fbo, w, h, error);
+}
+
 bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error) {
     std::vector<unsigned char> rgba;
     if (!read_framebuffer_rgba(display, &rgba, error)) return false;

@@ -181,6 +181,7 @@ int Player::run() {
             break;
         }
         trace_frame(f);
+        if (!warmed_up_) warm_up_renderer("after the first frame");
         advance_clock();
         if (should_stop()) break;
     }
@@ -213,6 +214,7 @@ int Player::open() {
     if (!serial) prefetch.start(scene_.panorama.image, ImageLoadOptions{});
     if (const int code = open_display_and_renderer(serial ? nullptr : &prefetch); code != 0) return code;
     PL_DEBUG("start-up: renderer ready %.1f ms after process start", ms_since_process_start());
+    if (start_option("warm-up-first")) warm_up_renderer("before the first frame");
     if (const int code = open_inputs_controller_trace(); code != 0) return code;
     if (!o_.headless_out.empty() && std::string(display_->name()) == "headless") {
         std::error_code ec;
@@ -285,6 +287,19 @@ FrameRendererPtr Player::create_renderer(const Scene& s, std::string* why, Panor
     FrameRendererPtr r = frame_renderer_create(s, method_, why, prefetch);
     if (!r) *why = error_at_key(s.path, "panorama.image", s.panorama.image, *why);
     return r;
+}
+
+void Player::warm_up_renderer(const char* when) {
+    warmed_up_ = true;
+    if (start_option("no-warm-up")) return;
+    const int64_t t0 = monotonic_now_ns();
+    std::string error;
+    const int draws = frame_renderer_warm_up(renderer_.get(), display_->framebuffer(), display_->width(),
+                                             display_->height(), &error);
+    // A failed warm-up costs only a stall later (each variant compiles at its first draw then):
+    // logged, not fatal.
+    if (draws < 0) PL_WARN("shader warm-up failed: %s (shaders compile at their first use instead)", error.c_str());
+    else PL_INFO("shader warm-up %s: %d draws in %.1f ms", when, draws, double(monotonic_now_ns() - t0) / 1e6);
 }
 
 int64_t Player::run_now() const { return fixed_hz_ > 0 ? sim_ns_ : monotonic_now_ns(); }
@@ -576,6 +591,7 @@ void Player::reload_scene() {
     if (load_scene_for_run(config_, &fresh_scene) && (fresh_renderer = create_renderer(fresh_scene, &error_))) {
         scene_ = fresh_scene;
         renderer_ = std::move(fresh_renderer);
+        warm_up_renderer("after a reload");
         frame_renderer_set_light(renderer_.get(), shown_light(controller_->output().light));
         showcase_scene(&showcase_, scene_, config_, o_, display_->width(), display_->height(), controller_.get());
         scene_changed_ = true;

@@ -23,11 +23,49 @@ void lit_cells(const Highlight& h, int cell_size, LightLayer* layer) {
     mark_lit_cells(quads, 2.0, layer);
 }
 
+// The state every light-map draw has: windows add up; mask values clamp at 1 (a union).
+void set_draw_state() {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+}
+
 void set_frame_uniform(int loc, const PanoramaFrame& f) {
     glUniform4f(loc, f.projection == Projection::cylindrical ? 1.f : 0.f, float(f.top), float(f.bottom),
                 float(f.yaw_deg * kPi / 180.0));
 }
 } // namespace
+
+unsigned make_light_texture(const GlCaps& caps, int width, int height, unsigned texture) {
+    GLuint tex = texture;
+    if (!tex) glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    // One channel where it can be rendered to (GLES 3's R8): the composite reads only red.
+    if (caps.gles_major >= 3) glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, height, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
+    else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return tex;
+}
+
+LightTextureShapes::LightTextureShapes(const GlCaps& caps) {
+    // Each side a power of two (64) or not (192), both multiples of 64 as ensure_capacity's.
+    for (const int w : {64, 192})
+        for (const int h : {64, 192}) {
+            LightLayer l;
+            l.texture = make_light_texture(caps, w, h);
+            l.width = l.tex_width = l.lit_x1 = w;
+            l.height = l.tex_height = l.lit_y1 = h;
+            layers_.push_back(l);
+        }
+}
+
+LightTextureShapes::~LightTextureShapes() {
+    for (const LightLayer& l : layers_) glDeleteTextures(1, &l.texture);
+}
 
 bool parse_window_alpha(const std::string& s, WindowAlpha* out) {
     if (s == "none") *out = WindowAlpha::none;
@@ -119,16 +157,7 @@ bool LightmapPass::ensure_capacity(int width, int height, std::string* error) {
     const int w = std::min((width + 63) / 64 * 64, caps_.max_texture_size);
     const int h = std::min((height + 63) / 64 * 64, caps_.max_texture_size);
     if (layer_.texture && w == layer_.tex_width && h == layer_.tex_height) return true;
-    if (!layer_.texture) glGenTextures(1, &layer_.texture);
-    glBindTexture(GL_TEXTURE_2D, layer_.texture);
-    // One channel where it can be rendered to (GLES 3's R8): the composite reads only red.
-    if (caps_.gles_major >= 3) glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, w, h, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-    else glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    layer_.texture = make_light_texture(caps_, w, h, layer_.texture);
     if (!fbo_) glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, layer_.texture, 0);
@@ -233,12 +262,10 @@ bool LightmapPass::update(const Scene& scene, const Light& light, const Lightmap
     glClear(GL_COLOR_BUFFER_BIT);
     glScissor(0, 0, used_w, used_h);
     layer_ = next;
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE); // windows add up; mask values clamp at 1 (a union)
+    set_draw_state();
     bool ok = true;
-    if (options.method == Method::exact) ok = draw_exact(scene, light, options, error);
-    else if (!next.empty() && !probe_no_quads_) ok = draw_quads(h, options);
+    if (options.method == Method::exact) ok = draw_exact(scene, light, options, layer_, error);
+    else if (!next.empty() && !probe_no_quads_) ok = draw_quads(h, options, layer_);
     quads_drawn_ = h.quad_count();
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -262,7 +289,54 @@ bool LightmapPass::update(const Scene& scene, const Light& light, const Lightmap
     return true;
 }
 
-bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options) {
+int LightmapPass::warm_up(const Scene& scene, const Light& light, const LightmapOptions& options,
+                          std::string* error) {
+    if (options.window_alpha != alpha_kind_) make_window_textures(options.window_alpha);
+    // A scratch target of the map's format: llvmpipe's variant key holds the colour buffer's
+    // format and the blend state, not which texture it is nor the scissor (lp_state_fs.c).
+    LightLayer scratch;
+    scratch.width = scratch.tex_width = scratch.lit_x1 = 64;
+    scratch.height = scratch.tex_height = scratch.lit_y1 = 64;
+    scratch.texture = make_light_texture(caps_, 64, 64);
+    GLuint fbo = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scratch.texture, 0);
+    glViewport(0, 0, scratch.tex_width, scratch.tex_height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    set_draw_state();
+    bool ok = true;
+    if (options.method == Method::exact) {
+        ok = draw_exact(scene, light, options, scratch, error, true);
+    } else {
+        // One quad over texel (0, 0), through the pass's own quad drawing.
+        HighlightPiece piece;
+        PanoQuad q{};
+        for (int k = 0; k < 4; ++k) {
+            q.v[k].px = glm::dvec2((k == 1 || k == 2) ? 4.0 : 0.0, k >= 2 ? 4.0 : 0.0);
+            q.v[k].window_uv = glm::dvec2(0.5);
+            q.v[k].irradiance = 0.5;
+        }
+        piece.quads.push_back(q);
+        Highlight h;
+        h.pieces.push_back(piece);
+        ok = draw_quads(h, options, scratch);
+    }
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &scratch.texture);
+    if (!ok) return -1;
+    if (std::string e = gl_error_message("light map warm-up"); !e.empty()) {
+        *error = e;
+        return -1;
+    }
+    return 1;
+}
+
+bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options, const LightLayer& map) {
     std::vector<float> v; // per vertex: px.x, px.y, window u, window v, irradiance
     for (const HighlightPiece& piece : h.pieces)
         for (const PanoQuad& q : piece.quads)
@@ -292,11 +366,11 @@ bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options
     glActiveTexture(GL_TEXTURE0);
     glUniform1i(prog.uniform("u_diffuse"), 0);
     glUniform1i(prog.uniform("u_alpha"), 1);
-    glUniform4f(prog.uniform("u_map"), float(layer_.x0), float(layer_.y0), float(layer_.tex_width),
-                float(layer_.tex_height));
+    glUniform4f(prog.uniform("u_map"), float(map.x0), float(map.y0), float(map.tex_width),
+                float(map.tex_height));
     // Quads near the seam are drawn again one width left and right: the lit rectangle may run
     // past the seam, and a whole turn has wrapped border columns.
-    for (float shift : {-float(layer_.width), 0.f, float(layer_.width)}) {
+    for (float shift : {-float(map.width), 0.f, float(map.width)}) {
         glUniform1f(prog.uniform("u_shift"), shift);
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(v.size() / 5));
     }
@@ -306,16 +380,18 @@ bool LightmapPass::draw_quads(const Highlight& h, const LightmapOptions& options
 }
 
 bool LightmapPass::draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options,
-                              std::string* error) {
-    const std::vector<Beam> beams = light_beams(scene, light);
+                              const LightLayer& map, std::string* error, bool once) {
+    std::vector<Beam> beams = light_beams(scene, light);
+    // A beam of no planes through window 0: lights nothing, compiles the same.
+    if (beams.empty() && once && !scene.windows.empty()) beams.emplace_back();
     const GlProgram& prog = options.mask ? exact_mask_ : exact_;
     glUseProgram(prog.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     set_frame_uniform(prog.uniform("u_frame"), scene.panorama.frame);
-    glUniform3f(prog.uniform("u_target"), float(layer_.width), float(kLightBorder), float(layer_.height));
-    glViewport(0, 0, layer_.width + 2 * kLightBorder, layer_.height);
+    glUniform3f(prog.uniform("u_target"), float(map.width), float(kLightBorder), float(map.height));
+    glViewport(0, 0, map.width + 2 * kLightBorder, map.height);
     const glm::vec3 rmin(scene.room.min), rmax(scene.room.max);
     glUniform3f(prog.uniform("u_room_min"), rmin.x, rmin.y, rmin.z);
     glUniform3f(prog.uniform("u_room_max"), rmax.x, rmax.y, rmax.z);

@@ -92,6 +92,21 @@ bool PanoramaRenderer::draw(unsigned fb, int width, int height, const Camera& ca
     return view_.draw(pano_, frame_, cam, fb, width, height, light, options_.composite, error);
 }
 
+int PanoramaRenderer::warm_up(unsigned fb, int width, int height, std::string* error) {
+    if (pano_.tiles.empty()) {
+        *error = "no panorama loaded";
+        return -1;
+    }
+    int draws = 0;
+    if (scene_) {
+        draws = lightmap_.warm_up(*scene_, scene_->light, options_.lightmap, error);
+        if (draws < 0) return -1;
+    }
+    const LightTextureShapes shapes(caps_);
+    const int view = view_.warm_up(pano_, frame_, fb, width, height, options_.composite, shapes.layers(), error);
+    return view < 0 ? -1 : draws + view;
+}
+
 const char* PanoramaRenderer::sampling_path() const {
     if (!pano_.mipmapped) return "bilinear";
     return caps_.explicit_gradients ? "gradients" : "implicit";

@@ -104,21 +104,38 @@ bool ViewPass::init(const GlCaps& caps, std::string* error) {
     glGenBuffers(1, &ibo_);
     glGenBuffers(1, &cap_vbo_);
     // The programs nearly every frame uses are built now, so a shader error shows at start-up.
-    if (!program("") || !program("#define PL_LIGHT 1\n") || !program("#define PL_EXACT 1\n#define PL_LIGHT 1\n")) {
+    if (!program({}) || !program({.light = true}) || !program({.exact = true, .light = true})) {
         *error = build_error_;
         return false;
     }
     return true;
 }
 
-const GlProgram* ViewPass::program(const std::string& defines) {
+std::string view_program_defines(const ViewProgramKey& key) {
+    std::string d;
+    if (key.exact) d += "#define PL_EXACT 1\n";
+    if (key.light) d += key.mode == Composite::alpha ? "#define PL_LIGHT 1\n#define PL_LIGHT_ALPHA 1\n" : "#define PL_LIGHT 1\n";
+    if (key.exact && key.poles) d += "#define PL_POLES 1\n";
+    if (!key.exact) {
+        switch (key.probe) {
+        case ViewProbe::no_row_correction: d = "#define PL_PROBE_NO_CORRECTION 1\n" + d; break;
+        case ViewProbe::no_texture: d = "#define PL_PROBE_NO_TEXTURE 1\n" + d; break;
+        case ViewProbe::interpolated_terms:
+        case ViewProbe::round4: d = "#define PL_PROBE_INTERPOLATED 1\n" + d; break;
+        default: break;
+        }
+    }
+    return d;
+}
+
+const GlProgram* ViewPass::program(const ViewProgramKey& key) {
+    const std::string defines = view_program_defines(key);
     auto it = programs_.find(defines);
     if (it == programs_.end()) {
         auto p = std::make_unique<GlProgram>();
         std::string error;
-        const bool exact = defines.find("PL_EXACT") != std::string::npos;
-        const std::vector<std::string> fs =
-            exact ? std::vector<std::string>{"projection.glsl", "view.frag.glsl"} : std::vector<std::string>{"view_mesh.frag.glsl"};
+        const std::vector<std::string> fs = key.exact ? std::vector<std::string>{"projection.glsl", "view.frag.glsl"}
+                                                      : std::vector<std::string>{"view_mesh.frag.glsl"};
         if (!p->build(caps_, {"view_mesh.vert.glsl"}, fs, defines, {"a_pos", "a_tc", "a_ltc", "a_row", "a_kf", "a_pf", "a_lf"}, &error)) {
             build_error_ = error;
             p.reset();
@@ -169,9 +186,12 @@ void mesh_attributes(size_t first_vertex) {
     glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, la));
 }
 
-std::string light_defines(const LightLayer* light, const CompositeOptions& composite) {
-    if (!light) return "";
-    return composite.mode == Composite::alpha ? "#define PL_LIGHT 1\n#define PL_LIGHT_ALPHA 1\n" : "#define PL_LIGHT 1\n";
+// The mesh's and the caps' program keys for a draw with or without a light.
+ViewProgramKey mesh_key(bool lit, const CompositeOptions& composite, ViewProbe probe) {
+    return {.exact = false, .light = lit, .mode = composite.mode, .poles = false, .probe = probe};
+}
+ViewProgramKey cap_key(bool lit, const CompositeOptions& composite, const PanoramaFrame& frame) {
+    return {.exact = true, .light = lit, .mode = composite.mode, .poles = frame.projection == Projection::equirectangular};
 }
 } // namespace
 
@@ -190,9 +210,7 @@ void ViewPass::set_min_filter(const PanoramaTexture& pano, bool trilinear) {
 bool ViewPass::draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
                          int height, const LightLayer* light, const CompositeOptions& composite, size_t cap_count,
                          std::string* error) {
-    std::string defines = "#define PL_EXACT 1\n" + light_defines(light, composite);
-    if (frame.projection == Projection::equirectangular) defines += "#define PL_POLES 1\n";
-    const GlProgram* p = program(defines);
+    const GlProgram* p = program(cap_key(light != nullptr, composite, frame));
     if (!p) {
         *error = build_error_;
         return false;
@@ -224,6 +242,33 @@ bool ViewPass::draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame
     return true;
 }
 
+void ViewPass::bind_target(unsigned fb, int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glViewport(0, 0, width, height);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+}
+
+std::vector<bool> ViewPass::mesh_filters(const PanoramaTexture& pano) const {
+    if (!pano.mipmapped || probe_ == ViewProbe::bilinear_everywhere) return {false};
+    return {false, true};
+}
+
+void ViewPass::upload_mesh(const std::vector<MeshVertex>& vertices, const std::vector<unsigned short>& indices) {
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(MeshVertex)), vertices.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(unsigned short)), indices.data(),
+                 GL_STREAM_DRAW);
+}
+
+void ViewPass::draw_piece(const PanoramaTexture& pano, int tile, int first_vertex, int first_index, int index_count) {
+    glBindTexture(GL_TEXTURE_2D, pano.tiles[size_t(tile)].texture);
+    mesh_attributes(size_t(first_vertex));
+    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_SHORT,
+                   reinterpret_cast<const void*>(size_t(first_index) * sizeof(unsigned short)));
+}
+
 bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, const Camera& camera, unsigned fb,
                     int width, int height, const LightLayer* light_in, const CompositeOptions& composite,
                     std::string* error) {
@@ -243,27 +288,14 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     lit_cells_ = 0;
     for (const MeshPiece& piece : mesh.pieces)
         if (piece.lit) lit_cells_ += piece.index_count / 6;
-    const std::string probe = probe_ == ViewProbe::no_row_correction ? "#define PL_PROBE_NO_CORRECTION 1\n"
-                              : probe_ == ViewProbe::no_texture      ? "#define PL_PROBE_NO_TEXTURE 1\n"
-                              : probe_ == ViewProbe::interpolated_terms || probe_ == ViewProbe::round4
-                                  ? "#define PL_PROBE_INTERPOLATED 1\n"
-                                  : "";
-    const GlProgram* plain = program(probe);
-    const GlProgram* lit = light ? program(probe + light_defines(light, composite)) : nullptr;
+    const GlProgram* plain = program(mesh_key(false, composite, probe_));
+    const GlProgram* lit = light ? program(mesh_key(true, composite, probe_)) : nullptr;
     if (!plain || (light && !lit)) {
         *error = build_error_;
         return false;
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, fb);
-    glViewport(0, 0, width, height);
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(MeshVertex)), mesh.vertices.data(),
-                 GL_STREAM_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(unsigned short)), mesh.indices.data(),
-                 GL_STREAM_DRAW);
+    bind_target(fb, width, height);
+    upload_mesh(mesh.vertices, mesh.indices);
     for (GLuint a = 0; a < kMeshAttributes; ++a) glEnableVertexAttribArray(a);
     std::vector<char> used(pano.tiles.size(), 0);
     // Plain bilinear on the pieces where no pixel minifies (the usual kiosk view, nearer the
@@ -271,17 +303,18 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     // seam: the mesh's u never jumps inside a triangle) only on the pieces that may minify.
     bilinear_only_ = true;
     trilinear_triangles_ = 0;
+    const std::vector<bool> filters = mesh_filters(pano);
     for (const GlProgram* prog : {plain, lit}) {
         if (!prog) continue;
         const bool want_lit = prog == lit;
         glUseProgram(prog->id());
         set_camera(*prog, rays, width, height);
         if (want_lit) set_light_uniforms(*prog, *light, composite);
-        for (const bool trilinear : {false, true}) {
+        for (const bool trilinear : filters) {
             bool filter_set = false;
             for (const MeshPiece& piece : mesh.pieces) {
-                if (piece.lit != want_lit || piece.index_count == 0 || (piece.minifies && pano.mipmapped && probe_ != ViewProbe::bilinear_everywhere) != trilinear)
-                    continue;
+                const bool piece_trilinear = piece.minifies && filters.size() > 1;
+                if (piece.lit != want_lit || piece.index_count == 0 || piece_trilinear != trilinear) continue;
                 if (!filter_set) {
                     set_min_filter(pano, trilinear);
                     filter_set = true;
@@ -290,11 +323,8 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
                     bilinear_only_ = false;
                     trilinear_triangles_ += piece.index_count / 3;
                 }
-                glBindTexture(GL_TEXTURE_2D, pano.tiles[size_t(piece.tile)].texture);
                 used[size_t(piece.tile)] = 1;
-                mesh_attributes(size_t(piece.first_vertex));
-                glDrawElements(GL_TRIANGLES, piece.index_count, GL_UNSIGNED_SHORT,
-                               reinterpret_cast<const void*>(size_t(piece.first_index) * sizeof(unsigned short)));
+                draw_piece(pano, piece.tile, piece.first_vertex, piece.first_index, piece.index_count);
             }
         }
     }
@@ -318,6 +348,109 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
         return false;
     }
     return true;
+}
+
+namespace {
+// One mesh cell for the warm-up: u 0.3..0.7 around the default camera's forward (-z) and heights
+// -3..3, which covers pixel (0, 0) of any view of up to 120 degrees; its texture coordinates
+// and row terms are plain values (what a variant is compiled for is state, not data).
+std::vector<MeshVertex> warm_up_cell() {
+    std::vector<MeshVertex> v(4);
+    for (int k = 0; k < 4; ++k) {
+        v[size_t(k)].u = (k & 1) ? 0.7f : 0.3f;
+        v[size_t(k)].y = (k >> 1) ? 3.f : -3.f;
+        v[size_t(k)].r = 1.f;
+        v[size_t(k)].tx = v[size_t(k)].lx = (k & 1) ? 1.f : 0.f;
+        v[size_t(k)].ty = v[size_t(k)].ly = (k >> 1) ? 0.f : 1.f;
+        v[size_t(k)].s = float(k & 1);
+        v[size_t(k)].p = float(k >> 1);
+    }
+    return v;
+}
+} // namespace
+
+// The draws of one program for the warm-up: with each light-map shape in `lights` (nullptr: no
+// light), each min filter it is drawn with and each tile. Returns the draws, or -1 (no program).
+int ViewPass::warm_up_program(const ViewProgramKey& key, const PanoramaTexture& pano, const PanoramaFrame& frame,
+                              const CameraRays& rays, int width, int height, const CompositeOptions& composite,
+                              const std::vector<const LightLayer*>& lights) {
+    const GlProgram* prog = program(key);
+    if (!prog) return -1;
+    glUseProgram(prog->id());
+    set_camera(*prog, rays, width, height);
+    if (key.exact) {
+        glUniform4f(prog->uniform("u_frame"), frame.projection == Projection::cylindrical ? 1.f : 0.f, float(frame.top),
+                    float(frame.bottom), 0.f);
+        glUniform2f(prog->uniform("u_pano_size"), float(pano.width), float(pano.height));
+    }
+    // draw() sets trilinear for the caps, and each of mesh_filters() for the mesh's pieces.
+    const std::vector<bool> filters = key.exact ? std::vector<bool>{true} : mesh_filters(pano);
+    int draws = 0;
+    for (const LightLayer* light : lights) {
+        if (light) set_light_uniforms(*prog, *light, composite);
+        for (const bool trilinear : filters) {
+            set_min_filter(pano, trilinear);
+            for (size_t t = 0; t < pano.tiles.size(); ++t, ++draws) {
+                if (!key.exact) {
+                    draw_piece(pano, int(t), 0, 0, 6);
+                    continue;
+                }
+                // The caps as draw_caps() draws them: arrays from their own buffer.
+                glBindTexture(GL_TEXTURE_2D, pano.tiles[t].texture);
+                glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);
+                mesh_attributes(0);
+                glDrawArrays(GL_TRIANGLES, 0, 3);
+                glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+            }
+        }
+    }
+    return draws;
+}
+
+int ViewPass::warm_up(const PanoramaTexture& pano, const PanoramaFrame& frame, unsigned fb, int width, int height,
+                      const CompositeOptions& composite, const std::vector<LightLayer>& light_shapes,
+                      std::string* error) {
+    if (pano.tiles.empty()) return 0;
+    const CameraRays rays = camera_rays(Camera{}, double(width) / double(std::max(height, 1)));
+    bind_target(fb, width, height);
+    // Pixel (0, 0) only: the next frame draws over every pixel anyway, and neither llvmpipe's
+    // fragment-shader key nor its triangle-setup key holds the scissor (lp_state_fs.c,
+    // lp_state_setup.c: make_variant_key, lp_make_setup_variant_key).
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 1, 1);
+    const std::vector<MeshVertex> cell = warm_up_cell();
+    glBindBuffer(GL_ARRAY_BUFFER, cap_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(cell.size() * sizeof(MeshVertex)), cell.data(), GL_STREAM_DRAW);
+    upload_mesh(cell, {0, 1, 2, 1, 3, 2}); // leaves vbo_ bound
+    for (GLuint a = 0; a < kMeshAttributes; ++a) glEnableVertexAttribArray(a);
+    std::vector<const LightLayer*> shapes;
+    for (const LightLayer& l : light_shapes) shapes.push_back(&l);
+    // What draw() can ask for: the mesh's and the caps' programs, each plain and lit.
+    int draws = 0;
+    for (const bool exact : {false, true})
+        for (const bool lit : {false, true}) {
+            const ViewProgramKey key = exact ? cap_key(lit, composite, frame) : mesh_key(lit, composite, probe_);
+            const int n = warm_up_program(key, pano, frame, rays, width, height, composite,
+                                          lit ? shapes : std::vector<const LightLayer*>{nullptr});
+            if (n < 0) {
+                draws = -1;
+                break;
+            }
+            draws += n;
+        }
+    glDisable(GL_SCISSOR_TEST);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    for (GLuint a = 0; a < kMeshAttributes; ++a) glDisableVertexAttribArray(a);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (draws < 0) {
+        *error = build_error_;
+        return -1;
+    }
+    if (std::string e = gl_error_message("view pass warm-up"); !e.empty()) {
+        *error = e;
+        return -1;
+    }
+    return draws;
 }
 
 } // namespace pl

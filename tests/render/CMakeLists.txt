@@ -26,3 +26,24 @@ set_tests_properties(render.bad_images_cli PROPERTIES LABELS gl)
 add_test(NAME render.start_up_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/start_up_cli.py $<TARGET_FILE:panolight> ${CMAKE_CURRENT_BINARY_DIR}/start_up)
 set_tests_properties(render.start_up_cli PROPERTIES LABELS gl TIMEOUT 600)
+
+# The shader warm-up (PanoramaRenderer::warm_up): with an empty Mesa shader cache, the frames after
+# the warm-up add no file to it, i.e. compile no program and no shader variant (warm_up_cli.py,
+# which also shows that without the warm-up the same frames do compile some).
+add_executable(warm_up_probe warm_up_probe.cpp)
+target_link_libraries(warm_up_probe PRIVATE pl_render pl_display pl_scene pl_warnings)
+foreach(form default gles2 gles2_minimal)
+  set(env "")
+  set(label gl)
+  if(form STREQUAL "gles2")
+    set(env "MESA_GLES_VERSION_OVERRIDE=2.0")
+    set(label gles2)
+  elseif(form STREQUAL "gles2_minimal")
+    set(env "PANOLIGHT_GL_DISABLE=gles3,grad,npot,derivatives")
+    set(label gles2)
+  endif()
+  add_test(NAME render.warm_up_${form}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/warm_up_cli.py $<TARGET_FILE:warm_up_probe>
+            ${CMAKE_SOURCE_DIR}/content/brick_room ${CMAKE_CURRENT_BINARY_DIR}/warm_up_${form})
+  set_tests_properties(render.warm_up_${form} PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "${env}")
+endforeach()

@@ -28,6 +28,10 @@ int64_t frame_renderer_lightmap_errors(const FrameRenderer* r);
 // Draws the view into framebuffer `fbo` of size w x h.
 bool frame_renderer_draw(FrameRenderer* r, unsigned fbo, int w, int h, double yaw_deg,
                          double pitch_deg, double fov_deg, std::string* error);
+// Draws every shader combination the renderer can use later once, into pixel (0, 0) of
+// framebuffer `fbo` (PanoramaRenderer::warm_up), so that no later frame compiles a shader
+// variant. Returns the draws made, or -1 and `error`.
+int frame_renderer_warm_up(FrameRenderer* r, unsigned fbo, int w, int h, std::string* error);
 // Reads the display's framebuffer back and writes a PNG (row 0 at the top).
 bool frame_renderer_screenshot(const Display& display, const std::string& path, std::string* error);
 

@@ -56,6 +56,10 @@ private:
     int open_inputs_controller_trace();
     FrameRendererPtr create_renderer(const Scene& s, std::string* why, PanoramaPrefetch* prefetch = nullptr) const;
     int64_t run_now() const;
+    // Compiles every shader variant the renderer can use (frame_renderer_warm_up), once a
+    // renderer: right after the first frame is presented, or before it with
+    // $PANOLIGHT_START=warm-up-first; never with $PANOLIGHT_START=no-warm-up (A/B runs, tests).
+    void warm_up_renderer(const char* when);
 
     // The loop's steps.
     bool wait();                   // poll(); false on a poll error
@@ -105,7 +109,7 @@ private:
     std::vector<InputEvent> events_, pending_;
     int64_t frame_ = 0;
     int64_t detents_before_ = 0;   // the trace's detents count on over a rebuilt controller
-    bool stop_ = false, first_present_ = true, scene_changed_ = false;
+    bool stop_ = false, first_present_ = true, scene_changed_ = false, warmed_up_ = false;
     int64_t script_done_at_ = -1;
     int64_t rss_kb_ = 0, gl_probe_ = 0;
     int exit_code_ = 0;

@@ -27,6 +27,28 @@ struct LightmapOptions {
     bool operator==(const LightmapOptions&) const = default;
 };
 
+// A light map's texture of width x height: one channel where the GPU renders to R8 (GLES 3),
+// else RGBA; bilinear, clamped to its edges. The one place that makes them (the pass, the warm-up).
+// A nonzero `texture` gets the new storage (its name kept), else a new one is made.
+unsigned make_light_texture(const GlCaps& caps, int width, int height, unsigned texture = 0);
+
+// Light-map textures in each static state a light map's texture can take, for the view's warm-up
+// (ViewPass::warm_up): llvmpipe's shader-variant key holds whether each side of a sampled texture
+// is a power of two (gallivm's lp_sampler_static_texture_state: pot_width, pot_height), and a
+// light map's texture follows its lit rectangle in steps of 64 (64, 128, 256 are powers of two,
+// 192, 320 are not), so a turn of the knob can bring a shape the view has not sampled yet.
+class LightTextureShapes {
+public:
+    explicit LightTextureShapes(const GlCaps& caps);
+    ~LightTextureShapes();
+    LightTextureShapes(const LightTextureShapes&) = delete;
+    LightTextureShapes& operator=(const LightTextureShapes&) = delete;
+    const std::vector<LightLayer>& layers() const { return layers_; }
+
+private:
+    std::vector<LightLayer> layers_;
+};
+
 class LightmapPass {
 public:
     LightmapPass() = default;
@@ -39,6 +61,11 @@ public:
     bool update(const Scene& scene, const Light& light, const LightmapOptions& options, int width, int height,
                 bool* redrawn, std::string* error);
     const LightLayer& layer() const { return layer_; }
+    // Draws the program `options` select once, into a scratch texel of a target of the light
+    // map's own format with the pass's blend state, so that its shader variant is compiled
+    // before a redraw needs it (a first light that lights nothing draws no quad). The map
+    // itself is left as it is. Returns the draws made, or -1 and `error`.
+    int warm_up(const Scene& scene, const Light& light, const LightmapOptions& options, std::string* error);
     int redraw_count() const { return redraw_count_; }
     int quads_drawn() const { return quads_drawn_; }
     // The whole map (the lit rectangle put in place, zero elsewhere), row 0 at the top: mask
@@ -63,8 +90,11 @@ public:
 
 private:
     bool ensure_capacity(int width, int height, std::string* error);
-    bool draw_quads(const Highlight& h, const LightmapOptions& options);
-    bool draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options, std::string* error);
+    // Both draw into the bound framebuffer for the map `map` (its extent and texture's size);
+    // `once`: at least one draw, even when no beam comes through a window (the warm-up).
+    bool draw_quads(const Highlight& h, const LightmapOptions& options, const LightLayer& map);
+    bool draw_exact(const Scene& scene, const Light& light, const LightmapOptions& options, const LightLayer& map,
+                    std::string* error, bool once = false);
     void make_window_textures(WindowAlpha alpha);
 
     GlCaps caps_;

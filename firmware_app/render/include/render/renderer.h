@@ -48,6 +48,11 @@ public:
     Camera clamp(const Camera& camera, int width, int height) const;
     // Draws the clamped camera's view into framebuffer `fb` (display->framebuffer()).
     bool draw(unsigned fb, int width, int height, const Camera& camera, std::string* error);
+    // Compiles every shader variant a later draw() or set_light() can need, by drawing each
+    // combination once (ViewPass::warm_up, LightmapPass::warm_up): into pixel (0, 0) of `fb`, the
+    // target draw() will be given, so that the next draw() covers it; the light map is left as
+    // it is. Call it with the panorama (and scene) loaded. Returns the draws made, or -1 and `error`.
+    int warm_up(unsigned fb, int width, int height, std::string* error);
 
     const GlCaps& caps() const { return caps_; }
     const PanoramaTexture& panorama() const { return pano_; }

@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/gl_program.h"
 #include "render/texture_tiles.h"
+#include "render/view_mesh.h"
 
 namespace pl {
 
@@ -72,6 +73,21 @@ enum class ViewProbe {
     no_cull,             // every cell of the view's (u, y) range, off-screen ones too (before the sixth round)
 };
 
+// Which of the view's programs a draw uses: the mesh's plain fetch or, with `exact`, the
+// per-pixel shader (the caps near a pole); with or without the light map composited in `mode`;
+// `poles` for the per-pixel shader on an equirectangular panorama; the bench's probes on the
+// mesh. draw() and warm_up() both name their programs through this key, so the warm-up's list
+// is the draw's own.
+struct ViewProgramKey {
+    bool exact = false;
+    bool light = false;
+    Composite mode = Composite::multiply;
+    bool poles = false;
+    ViewProbe probe = ViewProbe::none;
+};
+// The key's #defines (view_mesh.frag.glsl, view.frag.glsl).
+std::string view_program_defines(const ViewProgramKey& key);
+
 class ViewPass {
 public:
     ViewPass() = default;
@@ -84,6 +100,16 @@ public:
     bool draw(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& camera, unsigned fb, int width,
               int height, const LightLayer* light, const CompositeOptions& composite, std::string* error);
     int tiles_drawn() const { return tiles_drawn_; }
+    // Draws every combination of program, tile texture and min filter that a later draw() of
+    // `pano` in `frame` with `composite` can use, once each, into pixel (0, 0) of `fb` only
+    // (scissored), each lit program once with each of `light_shapes` (a light map's texture in
+    // each static state it can have, LightTextureShapes): GL drivers compile a shader variant
+    // at the first draw with a new combination of program and state (llvmpipe's variant key
+    // holds the framebuffer's format, the blend state and each sampler's filter, format and
+    // power-of-two sides), and under TCG one such compile stalled a frame for a second
+    // (docs/hwsim.md, Known issues). Returns the draws made, or -1 and `error`.
+    int warm_up(const PanoramaTexture& pano, const PanoramaFrame& frame, unsigned fb, int width, int height,
+                const CompositeOptions& composite, const std::vector<LightLayer>& light_shapes, std::string* error);
     // Of the last draw: mesh vertices and triangles, whether the photo was sampled bilinear only
     // (the whole view magnified) and whether per-pixel caps were drawn.
     int mesh_vertices() const { return mesh_vertices_; }
@@ -101,7 +127,16 @@ public:
 private:
     // The program for these #defines, built on first use (null and build_error_ on failure):
     // the mesh's plain fetch, or with PL_EXACT the per-pixel shader.
-    const GlProgram* program(const std::string& defines);
+    const GlProgram* program(const ViewProgramKey& key);
+    // The framebuffer and the fixed state every view draw uses (no blend, no depth test).
+    void bind_target(unsigned fb, int width, int height);
+    // The min filters a mesh piece of `pano` may be drawn with (false: bilinear, true: trilinear).
+    std::vector<bool> mesh_filters(const PanoramaTexture& pano) const;
+    void upload_mesh(const std::vector<MeshVertex>& vertices, const std::vector<unsigned short>& indices);
+    void draw_piece(const PanoramaTexture& pano, int tile, int first_vertex, int first_index, int index_count);
+    int warm_up_program(const ViewProgramKey& key, const PanoramaTexture& pano, const PanoramaFrame& frame,
+                        const CameraRays& rays, int width, int height, const CompositeOptions& composite,
+                        const std::vector<const LightLayer*>& lights);
     void set_camera(const GlProgram& prog, const CameraRays& rays, int width, int height);
     bool draw_caps(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
                    int height, const LightLayer* light, const CompositeOptions& composite, size_t cap_count,
