@@ -214,7 +214,6 @@ int Player::open() {
     if (!serial) prefetch.start(scene_.panorama.image, ImageLoadOptions{});
     if (const int code = open_display_and_renderer(serial ? nullptr : &prefetch); code != 0) return code;
     PL_DEBUG("start-up: renderer ready %.1f ms after process start", ms_since_process_start());
-    if (start_option("warm-up-first")) warm_up_renderer("before the first frame");
     if (const int code = open_inputs_controller_trace(); code != 0) return code;
     if (!o_.headless_out.empty() && std::string(display_->name()) == "headless") {
         std::error_code ec;

@@ -3,7 +3,8 @@
 // per shader variant; written by Mesa's cache thread, complete once the display is closed).
 //
 //   warm_up_probe SCENE WxH WARM_UP PART [METHOD]
-//     WARM_UP: before | after | none (the renderer's warm-up before the first frame, after it, never)
+//     WARM_UP: after | before | none (the renderer's warm-up after the first frame, as the player
+//              does; before it; never)
 //     PART:    first (the first frame alone) | exercise (then frames that use every combination:
 //              views that magnify and minify, caps near a pole where the panorama has them, the
 //              sun swept so that the light map's texture takes sizes that are and are not powers

@@ -57,8 +57,9 @@ private:
     FrameRendererPtr create_renderer(const Scene& s, std::string* why, PanoramaPrefetch* prefetch = nullptr) const;
     int64_t run_now() const;
     // Compiles every shader variant the renderer can use (frame_renderer_warm_up), once a
-    // renderer: right after the first frame is presented, or before it with
-    // $PANOLIGHT_START=warm-up-first; never with $PANOLIGHT_START=no-warm-up (A/B runs, tests).
+    // renderer: right after the first frame is presented (before it, it would cost a warm Mesa
+    // cache ~180 ms of a ~150 ms first frame: docs/hwsim.md); never with
+    // $PANOLIGHT_START=no-warm-up (A/B runs, tests).
     void warm_up_renderer(const char* when);
 
     // The loop's steps.
