@@ -290,7 +290,10 @@ FrameRendererPtr Player::create_renderer(const Scene& s, std::string* why, Panor
 
 void Player::warm_up_renderer(const char* when) {
     warmed_up_ = true;
-    if (start_option("no-warm-up")) return;
+    if (start_option("no-warm-up")) {
+        PL_INFO("shader warm-up %s skipped ($PANOLIGHT_START=no-warm-up)", when);
+        return;
+    }
     const int64_t t0 = monotonic_now_ns();
     std::string error;
     const int draws = frame_renderer_warm_up(renderer_.get(), display_->framebuffer(), display_->width(),

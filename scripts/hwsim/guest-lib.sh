@@ -140,6 +140,20 @@ hwsim_wait_trace_frames() {
   hwsim_fail "trace $1: no frame within $2 s of starting panolight run"
 }
 
+# hwsim_wait_warm_up LOG SECONDS: until the player logged its shader warm-up (right after its
+# first frame it draws every shader combination once, so that no variant compiles mid-turn:
+# docs/hwsim.md, Known issues). Under TCG with a cold Mesa cache that takes seconds; a turn
+# started before it ends waits in the kernel's queue, and v1's 16 events overflow.
+hwsim_wait_warm_up() {
+  local deadline=$(( $(date +%s) + $2 ))
+  while [ "$(date +%s)" -le "$deadline" ]; do
+    hwsim_app_alive
+    grep -q "shader warm-up" "$1" 2>/dev/null && return 0
+    sleep 0.2
+  done
+  hwsim_fail "$1: no shader warm-up logged within $2 s of the first frame"
+}
+
 # hwsim_write_scene OUT: the bundled room (HWSIM_SCENE) with its panorama swapped for the small
 # copy the build makes (HWSIM_SCENE_IMAGE), so that the light map is small enough for TCG.
 hwsim_write_scene() {

@@ -27,6 +27,7 @@ pid=$!
 HWSIM_APP_PID=$pid HWSIM_APP_LOG="$work/run-gpio.log"
 trap 'kill "$pid" 2>/dev/null || true' EXIT
 hwsim_wait_trace_frames "$trace" 240
+hwsim_wait_warm_up "$work/run-gpio.log" 240
 hwsim_wait_line_used "$label" ENC_A 10
 hwsim_expect_gpiod_api "$work/run-gpio.log"
 sleep 0.5 # the first plateau: 0

@@ -38,6 +38,7 @@ pid=$!
 HWSIM_APP_PID=$pid HWSIM_APP_LOG="$work/run-hid.log"
 trap 'touch "$work/done"; kill "$pid" "$knob_pid" 2>/dev/null || true' EXIT
 hwsim_wait_trace_frames "$trace" 240
+hwsim_wait_warm_up "$work/run-hid.log" 240
 sleep 2 # past the first frames, which run cold code slowly under TCG
 touch "$work/go"
 # The first detent alone: the first recompute after start runs cold code (~2 s under TCG).
