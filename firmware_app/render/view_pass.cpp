@@ -124,6 +124,7 @@ std::string view_program_defines(const ViewProgramKey& key) {
         case ViewProbe::round4: d = "#define PL_PROBE_INTERPOLATED 1\n" + d; break;
         default: break;
         }
+        if (key.no_rows) d = "#define PL_NO_ROWS 1\n" + d;
     }
     return d;
 }
@@ -187,8 +188,10 @@ void mesh_attributes(size_t first_vertex) {
 }
 
 // The mesh's and the caps' program keys for a draw with or without a light.
-ViewProgramKey mesh_key(bool lit, const CompositeOptions& composite, ViewProbe probe) {
-    return {.exact = false, .light = lit, .mode = composite.mode, .poles = false, .probe = probe};
+// The cylindrical form has no row term (its kq is 0: view_mesh.h); one program per projection.
+ViewProgramKey mesh_key(bool lit, const CompositeOptions& composite, ViewProbe probe, const PanoramaFrame& frame) {
+    return {.exact = false, .light = lit, .mode = composite.mode, .poles = false, .probe = probe,
+            .no_rows = frame.projection == Projection::cylindrical && probe != ViewProbe::rows_kept};
 }
 ViewProgramKey cap_key(bool lit, const CompositeOptions& composite, const PanoramaFrame& frame) {
     return {.exact = true, .light = lit, .mode = composite.mode, .poles = frame.projection == Projection::equirectangular};
@@ -288,8 +291,8 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     lit_cells_ = 0;
     for (const MeshPiece& piece : mesh.pieces)
         if (piece.lit) lit_cells_ += piece.index_count / 6;
-    const GlProgram* plain = program(mesh_key(false, composite, probe_));
-    const GlProgram* lit = light ? program(mesh_key(true, composite, probe_)) : nullptr;
+    const GlProgram* plain = program(mesh_key(false, composite, probe_, frame));
+    const GlProgram* lit = light ? program(mesh_key(true, composite, probe_, frame)) : nullptr;
     if (!plain || (light && !lit)) {
         *error = build_error_;
         return false;
@@ -429,7 +432,7 @@ int ViewPass::warm_up(const PanoramaTexture& pano, const PanoramaFrame& frame, u
     int draws = 0;
     for (const bool exact : {false, true})
         for (const bool lit : {false, true}) {
-            const ViewProgramKey key = exact ? cap_key(lit, composite, frame) : mesh_key(lit, composite, probe_);
+            const ViewProgramKey key = exact ? cap_key(lit, composite, frame) : mesh_key(lit, composite, probe_, frame);
             const int n = warm_up_program(key, pano, frame, rays, width, height, composite,
                                           lit ? shapes : std::vector<const LightLayer*>{nullptr});
             if (n < 0) {

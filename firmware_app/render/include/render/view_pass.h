@@ -70,13 +70,14 @@ enum class ViewProbe {
     interpolated_terms,  // GLES 3 too interpolates ks, p, kq and the light map's four (GLES 2's form)
     span_trilinear,      // trilinear on every cell of a row span that may minify, not per cell
     round4,              // both
+    rows_kept,           // a cylindrical panorama drawn with the row term too (before the seventh round)
     no_cull,             // every cell of the view's (u, y) range, off-screen ones too (before the sixth round)
 };
 
 // Which of the view's programs a draw uses: the mesh's plain fetch or, with `exact`, the
 // per-pixel shader (the caps near a pole); with or without the light map composited in `mode`;
-// `poles` for the per-pixel shader on an equirectangular panorama; the bench's probes on the
-// mesh. draw() and warm_up() both name their programs through this key, so the warm-up's list
+// `poles` for the per-pixel shader on an equirectangular panorama; the bench's probes and the
+// row term left out (`no_rows`) on the mesh. draw() and warm_up() both name their programs through this key, so the warm-up's list
 // is the draw's own.
 struct ViewProgramKey {
     bool exact = false;
@@ -84,6 +85,7 @@ struct ViewProgramKey {
     Composite mode = Composite::multiply;
     bool poles = false;
     ViewProbe probe = ViewProbe::none;
+    bool no_rows = false; // the mesh without the row term (a cylindrical panorama)
 };
 // The key's #defines (view_mesh.frag.glsl, view.frag.glsl).
 std::string view_program_defines(const ViewProgramKey& key);
