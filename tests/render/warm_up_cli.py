@@ -12,6 +12,8 @@ caps. For each bundled scene, with the warm-up after the first frame (where the 
   - the exercise's run ends with exactly the files of the run that stopped after the warm-up:
     nothing compiled after it (the test);
   - without the warm-up the exercise's frames do add files (the control: the check can fail);
+  - the warm-up left the first frame's picture (drawn again after it) and the light map as they
+    were, to the bit;
   - the exercise used what it should (trilinear and bilinear cells, lit and unlit, the caps of the
     equirectangular scene, the light map's texture with each side a power of two and not).
 The process's own form (GLES 3, MESA_GLES_VERSION_OVERRIDE=2.0, PANOLIGHT_GL_DISABLE) comes from
@@ -72,6 +74,8 @@ for scene in ("scene.toml", "scene_equirect.toml"):
         if new:
             failures.append(f"{scene}, warm-up {warm} the first frame: the frames after it compiled {len(new)} more "
                             f"(cache files {sorted(new)[:4]}...)")
+        if "unchanged yes" not in line:
+            failures.append(f"{scene}: the warm-up changed the picture or the light map ({line})")
         counts, shapes, sampling = usage(line)
         want = ["lit", "unlit", "bilinear"] + (["trilinear"] if sampling != "bilinear" else [])
         want += ["caps"] if "equirect" in scene else []

@@ -10,12 +10,16 @@
 //              sun swept so that the light map's texture takes sizes that are and are not powers
 //              of two, lit and unlit cells)
 //     METHOD:  quads (default) | paper | exact
-// Prints one line: what the exercise's frames used (for the script to check it used everything).
+// Prints one line: what the exercise's frames used (for the script to check it used everything),
+// and whether the warm-up left the picture and the light map as they were (`unchanged yes`): the
+// first frame drawn again after it is the same to the bit, the light map reads back the same.
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <set>
 #include <string>
+#include <GLES2/gl2.h>
+#include <vector>
 #include "display/display.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -63,6 +67,14 @@ bool exercise(pl::PanoramaRenderer& r, pl::Display& d, Usage* u, std::string* er
     return true;
 }
 
+std::vector<unsigned char> read_frame(const pl::Display& d) {
+    std::vector<unsigned char> px(size_t(d.width()) * size_t(d.height()) * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffer());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, d.width(), d.height(), GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    return px;
+}
+
 int fail(const std::string& what) {
     std::fprintf(stderr, "warm_up_probe: %s\n", what.c_str());
     return 1;
@@ -88,6 +100,7 @@ int main(int argc, char** argv) {
     if (!display) return fail(error);
     Usage u;
     int draws = 0;
+    bool unchanged = false;
     std::string sampling;
     {
         pl::PanoramaRenderer r;
@@ -98,17 +111,26 @@ int main(int argc, char** argv) {
             return draws >= 0;
         };
         if (warm == "before" && !warm_up()) return fail(error);
-        if (!frame(r, *display, scene.light, pl::Camera{0.0, 0.0, 70.0}, &u, &error)) return fail(error);
+        const pl::Camera first{0.0, 0.0, 70.0};
+        if (!frame(r, *display, scene.light, first, &u, &error)) return fail(error);
+        const std::vector<unsigned char> picture = read_frame(*display);
+        std::vector<unsigned char> map, map_after;
+        int channels = 0;
+        if (!r.lightmap().read_back(&map, &channels, &error)) return fail(error);
         if (warm == "after" && !warm_up()) return fail(error);
+        if (!r.lightmap().read_back(&map_after, &channels, &error)) return fail(error);
+        if (!r.draw(display->framebuffer(), display->width(), display->height(), first, &error)) return fail(error);
+        unchanged = map_after == map && read_frame(*display) == picture;
         if (part == "exercise" && !exercise(r, *display, &u, &error)) return fail(error);
         if (!display->present(&error)) return fail(error);
     }
     display.reset(); // eglTerminate: Mesa's cache thread finishes its writes
-    std::printf("warm_up_probe: %s %s: %d warm-up draws; sampling %s; frames %d: trilinear %d, bilinear %d, lit %d, "
-                "unlit %d, caps %d, light-map shapes",
-                warm.c_str(), part.c_str(), draws, sampling.c_str(), u.frames, u.trilinear, u.bilinear, u.lit, u.unlit,
-                u.caps);
-    for (const int s : u.light_shapes) std::printf(" %s", s == 3 ? "pot,pot" : s == 2 ? "pot,npot" : s == 1 ? "npot,pot" : "npot,npot");
+    std::printf("warm_up_probe: %s %s: %d warm-up draws, unchanged %s; sampling %s; frames %d: trilinear %d, "
+                "bilinear %d, lit %d, unlit %d, caps %d, light-map shapes",
+                warm.c_str(), part.c_str(), draws, unchanged ? "yes" : "no", sampling.c_str(), u.frames, u.trilinear,
+                u.bilinear, u.lit, u.unlit, u.caps);
+    for (const int s : u.light_shapes)
+        std::printf(" %s", s == 3 ? "pot,pot" : s == 2 ? "pot,npot" : s == 1 ? "npot,pot" : "npot,npot");
     std::printf("\n");
     return 0;
 }
