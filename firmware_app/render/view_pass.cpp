@@ -427,22 +427,21 @@ int ViewPass::warm_up(const PanoramaTexture& pano, const PanoramaFrame& frame, u
     for (const LightLayer& l : light_shapes) shapes.push_back(&l);
     // What draw() can ask for: the mesh's and the caps' programs, each plain and lit.
     int draws = 0;
+    bool built = true;
     for (const bool exact : {false, true})
         for (const bool lit : {false, true}) {
             const ViewProgramKey key = exact ? cap_key(lit, composite, frame) : mesh_key(lit, composite, probe_);
-            const int n = warm_up_program(key, pano, frame, rays, width, height, composite,
-                                          lit ? shapes : std::vector<const LightLayer*>{nullptr});
-            if (n < 0) {
-                draws = -1;
-                break;
-            }
-            draws += n;
+            const int n = built ? warm_up_program(key, pano, frame, rays, width, height, composite,
+                                                  lit ? shapes : std::vector<const LightLayer*>{nullptr})
+                                : 0;
+            built = built && n >= 0;
+            draws += std::max(n, 0);
         }
     glDisable(GL_SCISSOR_TEST);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     for (GLuint a = 0; a < kMeshAttributes; ++a) glDisableVertexAttribArray(a);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (draws < 0) {
+    if (!built) {
         *error = build_error_;
         return -1;
     }
