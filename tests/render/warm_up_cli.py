@@ -22,8 +22,9 @@ the environment CTest gives it. Deterministic: the same run writes the same file
 Not asserted, measured (docs/hwsim.md, Known issues): a warm-up before any frame leaves one
 light-map variant to a later redraw, and after a first frame whose sun lights nothing three are
 left to the first lit frame; the keys of those variants depend on some earlier GL state that the
-warm-up's own draws do not reproduce (not found). The first frame here is the scene's own sun,
-which shines in, as in the player's default start.
+warm-up's own draws do not reproduce (not found); with the `exact` method on the cylindrical room
+one is left. The first frame here is the scene's own sun, which shines in, and the method is the
+default `quads`, as in the player's default start.
 """
 import os
 import re
