@@ -45,5 +45,8 @@ foreach(form default gles2 gles2_minimal)
   add_test(NAME render.warm_up_${form}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/warm_up_cli.py $<TARGET_FILE:warm_up_probe>
             ${CMAKE_SOURCE_DIR}/content/brick_room ${CMAKE_CURRENT_BINARY_DIR}/warm_up_${form})
+  # The warm-up tests enable Mesa's disk cache, whose own threads TSan reports (mesa.tsan.supp);
+  # the options are those of the tsan preset plus that file, and do nothing in other builds.
+  list(APPEND env "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mesa.tsan.supp")
   set_tests_properties(render.warm_up_${form} PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT "${env}")
 endforeach()
