@@ -27,8 +27,10 @@ FrameRendererPtr frame_renderer_create(const Scene& scene, Method method, std::s
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
     };
     const auto t_reserve = std::chrono::steady_clock::now();
-    if (int w = 0, h = 0; read_image_size(scene.panorama.image, ImageLoadOptions{}, &w, &h))
+    if (int w = 0, h = 0; read_image_size(scene.panorama.image, ImageLoadOptions{}, &w, &h)) {
+        prefetch->set_mips_wanted(r->renderer.uses_cpu_mips(w, h)); // GLES 2: the worker skips the chain
         r->renderer.reserve_panorama(w, h);
+    }
     const double reserve_ms = ms_since(t_reserve);
     DecodedPanorama pixels;
     if (!prefetch->take(&pixels, error)) return nullptr;

@@ -131,6 +131,7 @@ void PanoramaPrefetch::work() {
     ok_ = load_image(path_, options_, &result_.image, &error_);
     decode_ms_ = ms_since(t0);
     if (!ok_) return;
+    if (mips_wanted_.load() == 0) return;
     const auto t1 = std::chrono::steady_clock::now();
     result_.mips = build_mip_chain(result_.image, kCpuMipLevels);
     mips_ms_ = ms_since(t1);

@@ -43,6 +43,10 @@ bool PanoramaRenderer::load_scene(const Scene& scene, std::string* error) {
     return true;
 }
 
+bool PanoramaRenderer::uses_cpu_mips(int width, int height) const {
+    return panorama_uses_cpu_mips(width, height, caps_, effective_max_texture_size(caps_, options_.max_texture_size));
+}
+
 void PanoramaRenderer::reserve_panorama(int width, int height) {
     pl::reserve_panorama(width, height, caps_, effective_max_texture_size(caps_, options_.max_texture_size), &pano_);
 }

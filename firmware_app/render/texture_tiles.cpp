@@ -120,6 +120,18 @@ unsigned take_reserved(PanoramaTexture* out, int tex_width, int tex_height, bool
 }
 } // namespace
 
+bool panorama_uses_cpu_mips(int width, int height, const GlCaps& caps, int max_size) {
+    const TilePlan plan = plan_tiles(width, height, max_size, caps.npot_full);
+    for (size_t index = 0; index < plan.cores.size(); ++index) { // each tile's texture as upload_panorama sizes it
+        const int row = int(index) / plan.columns;
+        const int top = row > 0 ? plan.border : 0, bottom = row + 1 < plan.rows ? plan.border : 0;
+        const TileRect& core = plan.cores[index];
+        if (choose_mips(plan, core.w + 2 * plan.border, core.h + top + bottom, caps, width, height).cpu_levels > 0)
+            return true;
+    }
+    return false;
+}
+
 bool reserve_panorama(int width, int height, const GlCaps& caps, int max_size, PanoramaTexture* out) {
     const TilePlan plan = plan_tiles(width, height, max_size, caps.npot_full);
     if (plan.border != 0 || out->reserved) return false;

@@ -242,6 +242,43 @@ TEST(PanoramaPrefetch, DecodesWhatLoadImageDecodes) {
     std::remove(path.c_str());
 }
 
+// Told that the upload takes no CPU chain (GLES 2), the worker decodes and builds none; told yes,
+// or not told at all, it builds it (DecodesWhatLoadImageDecodes checks the levels).
+TEST(PanoramaPrefetch, SkipsTheChainWhenTheUploadTakesNone) {
+    const Image pano = noisy_panorama(128, 64);
+    const std::string path = temp_file("nochain.png");
+    std::string error;
+    ASSERT_TRUE(save_png(path, pano.width, pano.height, 4, pano.rgba.data(), &error)) << error;
+    for (const bool wanted : {false, true}) {
+        PanoramaPrefetch prefetch;
+        prefetch.set_mips_wanted(wanted);
+        prefetch.start(path, ImageLoadOptions{});
+        DecodedPanorama got;
+        ASSERT_TRUE(prefetch.take(&got, &error)) << error;
+        EXPECT_EQ(got.image.width, 128);
+        EXPECT_EQ(got.mips.size(), wanted ? size_t(kCpuMipLevels) : 0u) << (wanted ? "wanted" : "not wanted");
+    }
+    std::remove(path.c_str());
+}
+
+// panorama_uses_cpu_mips says what upload_panorama does: CPU levels exactly where it answers yes,
+// untiled and tiled; on GLES 2 (the gles2 variants of this test) never.
+TEST(MipChain, UsesCpuMipsSaysWhatTheUploadDoes) {
+    gl_display();
+    const GlCaps caps = query_gl_caps();
+    for (auto [w, h, max] : {std::tuple{512, 256, 4096}, {512, 244, 4096}, {512, 256, 256}, {512, 240, 200}}) {
+        const Image pano = noisy_panorama(w, h);
+        PanoramaTexture tex;
+        std::string error;
+        ASSERT_TRUE(upload_panorama(pano, caps, max, &tex, &error)) << error;
+        EXPECT_EQ(panorama_uses_cpu_mips(w, h, caps, max), tex.cpu_mip_levels > 0) << w << "x" << h << " max " << max;
+        if (caps.gles_major < 3) {
+            EXPECT_FALSE(panorama_uses_cpu_mips(w, h, caps, max));
+        }
+        destroy_panorama(&tex);
+    }
+}
+
 // A file that does not decode gives load_image's own one line, naming the file.
 TEST(PanoramaPrefetch, BadFileGivesLoadImagesError) {
     const std::string path = temp_file("garbage.jpg");

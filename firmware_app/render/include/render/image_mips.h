@@ -3,6 +3,7 @@
 // texture costs 150-220 ms of the start-up (docs/performance.md, "Start-up"); the same 2x2 box
 // filter on the CPU costs a few ms and can run beside the EGL start.
 #pragma once
+#include <atomic>
 #include <string>
 #include <thread>
 #include <vector>
@@ -50,6 +51,10 @@ public:
     ~PanoramaPrefetch();
 
     void start(const std::string& path, const ImageLoadOptions& options);
+    // Whether the upload will use the CPU chain (panorama_uses_cpu_mips), once the GL is known;
+    // false: the worker skips building it (GLES 2 mipmaps on the GPU). Until told, or when told
+    // after the decode ended, it builds the chain, which the upload then ignores if unwanted.
+    void set_mips_wanted(bool wanted) { mips_wanted_.store(wanted ? 1 : 0); }
     bool take(DecodedPanorama* out, std::string* error);
     const std::string& path() const { return path_; }
     // For the -v start-up log: the worker's decode and mip times and the caller's wait in take().
@@ -64,6 +69,7 @@ private:
     ImageLoadOptions options_;
     std::thread thread_;
     bool started_ = false;
+    std::atomic<int> mips_wanted_{-1}; // -1 not told yet, 0 no, 1 yes (set by the caller's thread)
     // Written by the worker, read only after join().
     bool ok_ = false;
     std::string error_;

@@ -38,6 +38,8 @@ public:
     // The texture storage for a width x height panorama, made before its pixels are there
     // (reserve_panorama in texture_tiles.h); the next load_panorama uses it.
     void reserve_panorama(int width, int height);
+    // Whether a width x height panorama's upload takes its mip levels from the CPU chain here.
+    bool uses_cpu_mips(int width, int height) const;
     // The same with the panorama already decoded (PanoramaPrefetch); its pixels are freed here.
     bool load_scene(const Scene& scene, DecodedPanorama&& pixels, std::string* error);
     // Sets (or, with nullopt, removes) the light. The light map is redrawn only when the light,

@@ -69,5 +69,8 @@ void destroy_panorama(PanoramaTexture* texture);
 // worker still decodes the pixels. upload_panorama fills it if the image has that size, else
 // deletes it; destroy_panorama deletes it too.
 bool reserve_panorama(int width, int height, const GlCaps& caps, int max_size, PanoramaTexture* out);
+// Whether uploading a width x height panorama on this GL takes mip levels from the CPU chain
+// (build_mip_chain; GLES 3 with explicit gradients): false where the GPU builds them (GLES 2).
+bool panorama_uses_cpu_mips(int width, int height, const GlCaps& caps, int max_size);
 
 } // namespace pl
