@@ -254,6 +254,7 @@ int run_bench(const BenchArgs& a) {
             rows.push_back({"probe: view as in the fourth round", probe(ViewProbe::round4), {}, {}});
             rows.push_back({"probe: view, off-screen cells kept", probe(ViewProbe::no_cull), {}, {}});
             rows.push_back({"probe: view, row term kept", probe(ViewProbe::rows_kept), {}, {}});
+            rows.push_back({"probe: view, 64 columns a turn", probe(ViewProbe::columns_64), {}, {}});
         }
         if (lit) {
             rows.push_back({"view + sun patch (still sun)", [&](int i) {

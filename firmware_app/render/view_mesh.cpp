@@ -94,14 +94,6 @@ ViewRange view_range(const PanoramaTexture& pano, const PanoramaFrame& frame, co
     return v;
 }
 
-// Columns every 2 pi / N: on a facet the azimuth is off by at most 1.52e-5 (64 / N)^3 rad (the
-// chord's third-order error); the height's error is corrected per pixel (MeshVertex).
-int column_count(const PanoramaTexture& pano, double eps) {
-    int n = 32;
-    while (n < 4096 && 1.52e-5 * std::pow(64.0 / n, 3) * pano.width / (2 * kPi) > eps) n *= 2;
-    return n;
-}
-
 // v's derivatives in y at height y (v as a function of the seen height t = y / rho).
 void v_derivatives(const PanoramaFrame& frame, double y, double* d1, double* d2);
 
@@ -118,15 +110,24 @@ double row_coefficient(const PanoramaFrame& frame, double y, double y_other, dou
 }
 
 // The largest |v - (linear interpolation + kq p (1 - p))| in panorama v over a row band y0..y1,
-// at nine points across it (the remainder is quartic and smooth there).
-double row_remainder(const PanoramaFrame& frame, double y0, double y1) {
+// at nine points across it (the remainder is quartic and smooth there), plus what the sag term
+// misses there: its coefficient v'(y) y is interpolated linearly across the band, and the sag
+// itself reaches e = c / 8 of the height (c: the columns' squared chord).
+double row_remainder(const PanoramaFrame& frame, double y0, double y1, double e) {
     const double dy = y1 - y0, v0 = mesh_v_of_y(frame, y0), v1 = mesh_v_of_y(frame, y1);
     const double k0 = row_coefficient(frame, y0, y1, dy), k1 = row_coefficient(frame, y1, y0, dy);
+    double d1 = 0, d2 = 0;
+    v_derivatives(frame, y0, &d1, &d2);
+    const double f0 = d1 * y0;
+    v_derivatives(frame, y1, &d1, &d2);
+    const double f1 = d1 * y1;
     double worst = 0;
     for (int i = 1; i < 10; ++i) {
-        const double p = i / 10.0;
+        const double p = i / 10.0, y = y0 + p * dy;
         const double t = v0 + (v1 - v0) * p + (k0 + (k1 - k0) * p) * p * (1 - p);
-        worst = std::max(worst, std::abs(t - mesh_v_of_y(frame, y0 + p * dy)));
+        v_derivatives(frame, y, &d1, &d2);
+        const double sag = std::abs(f0 + (f1 - f0) * p - d1 * y) * e;
+        worst = std::max(worst, std::abs(t - mesh_v_of_y(frame, y)) + sag);
     }
     return worst;
 }
@@ -139,13 +140,13 @@ std::vector<double> row_grid(const PanoramaTexture& pano, const PanoramaFrame& f
                              double eps) {
     std::vector<double> ys{r.y0};
     if (frame.projection == Projection::equirectangular) {
-        const double max_step = 2 * kPi / n;
+        const double max_step = 2 * kPi / n, e = (1.0 - std::cos(max_step)) / 4; // c / 8, c = 2 - 2 cos
         double th = std::atan(r.y0);
         const double th1 = std::atan(r.y1);
         while (th < th1) {
             double step = max_step;
             const double y0 = std::tan(th);
-            while (step > 1e-4 && row_remainder(frame, y0, std::tan(std::min(th + step, 1.5697))) * pano.height > eps)
+            while (step > 1e-4 && row_remainder(frame, y0, std::tan(std::min(th + step, 1.5697)), e) * pano.height > eps)
                 step *= 0.9;
             th += step;
             if (th < th1) ys.push_back(std::tan(th));
@@ -286,6 +287,32 @@ double mesh_y_of_v(const PanoramaFrame& frame, double v) {
     return std::tan((0.5 - v) * kPi);
 }
 
+// Columns every 2 pi / n, so a facet's half-angle is h = pi / n and c = 4 sin^2 h. Left after the
+// per-pixel terms (MeshVertex), in texels:
+// - the azimuth: 0.0161 h^5 rad, W / (2 pi) texels a radian (0.0001 texel at 32 columns, W = 4096);
+// - the sag's third-order part: 5 (c / 4)^3 / 16 of the seen height's relative change e, times
+//   |v'(y) y| H, largest at the caps' elevation (0.001 texel on the bundled cylinder at 32);
+// - equirectangular only: v's third-order change, under 0.08 e^3 H (e <= c / 8; the second order is
+//   folded into kc, cell_vertex).
+// The row's terms get a quarter of the budget, as the rows do (row_grid: llvmpipe's bilinear
+// weights have 8 bits). The bound is the view's worst case, so the columns do not move with it.
+int mesh_column_count(const PanoramaTexture& pano, const PanoramaFrame& frame, double max_error_texels) {
+    const double y_cap = std::tan(kCapElevationDeg * kPi / 180.0);
+    const bool cyl = frame.projection == Projection::cylindrical;
+    // |v'(y) y| at its largest over |y| <= y_cap: y / (top - bottom) at the cap for the cylinder;
+    // y / (pi (1 + y^2)) peaks at y = 1 for atan: 1 / (2 pi).
+    const double vy = cyl ? y_cap / std::abs(frame.top - frame.bottom) : 1.0 / (2 * kPi);
+    int n = 16;
+    for (; n < 4096; n *= 2) {
+        const double h = kPi / n, c = 4.0 * std::sin(h) * std::sin(h), e = c / 8;
+        const double azimuth = 0.0161 * std::pow(h, 5) * pano.width / (2 * kPi);
+        const double sag = 5.0 * std::pow(c / 4, 3) / 16 * vy * pano.height;
+        const double third = cyl ? 0.0 : 0.08 * e * e * e * pano.height;
+        if (azimuth <= max_error_texels && std::max(sag, third) <= max_error_texels / 4) break;
+    }
+    return n;
+}
+
 namespace {
 
 std::vector<Span> column_spans(const PanoramaTexture& pano, const LightLayer* light, const std::vector<double>& us,
@@ -363,10 +390,18 @@ MeshVertex cell_vertex(const PanoramaTexture& pano, const PanoramaFrame& frame, 
         mv.tx = float(((u - cs.wrap) * pano.width - tile.core.x0 + pano.border) / tile.tex_width);
         mv.ty = float((v * pano.height - tile.core.y0 + tile.border_top) / tile.tex_height);
     }
-    // The sag's c / 2, raised by its mean higher-order part (1 / rho - 1 = q / 2 (1 + 3 q / 4 ...),
-    // q = c s (1 - s) <= c / 4): what is left is under 3 c^2 |v' y| / 256 (1e-3 texel on the bundled room at 64 columns).
-    const double sag = 0.5 * chord2 * (1.0 + 3.0 * chord2 / 32.0);
+    // The sag: 1 / rho - 1 = c k / 2 (1 + kc k), kc = 3 c / 4 (MeshVertex). The azimuth: the chord's
+    // half-angle h, its error's least-maximum fit in radians, then in this tile's texture x.
+    const double sag = 0.5 * chord2, h = std::asin(0.5 * std::sqrt(chord2));
+    const double ku = 4.0 * (h * h * h / 3.0 + 0.057 * std::pow(h, 5)) / (2 * kPi);
     mv.ks = float(ts * d1 * y * sag);
+    // v(y (1 + e)) - v(y) = v' y e + v'' y^2 e^2 / 2, e = c k / 2 (1 + 3 c k / 4): the second-order
+    // part folds into kc as (c / 4) v'' y / v' (0 for the cylinder; -2 y^2 / (1 + y^2) for atan),
+    // taken at the cell's middle row so that the cell's four vertices agree (flat on GLES 3).
+    const double ym = p > 0.5f ? y - 0.5 * dy : y + 0.5 * dy;
+    const double curve = frame.projection == Projection::cylindrical ? 0.0 : -2.0 * ym * ym / (1.0 + ym * ym);
+    mv.kc = float(0.25 * chord2 * (3.0 + curve));
+    mv.ku = float(pano.border == 0 ? ku : ku * pano.width / tile.tex_width);
     const double kq = row_coefficient(frame, y, p > 0.5f ? y - dy : y + dy, dy);
     mv.kq = float(ts * kq);
     if (lit) {
@@ -374,6 +409,7 @@ MeshVertex cell_vertex(const PanoramaTexture& pano, const PanoramaFrame& frame, 
         mv.lx = float(((u - cs.light_wrap) * light->width - light->x0) / light->tex_width);
         mv.ly = float((v * light->height - light->y0) / light->tex_height);
         mv.lks = float(ls * d1 * y * sag);
+        mv.lku = float(ku * light->width / light->tex_width);
         mv.lkq = float(ls * kq);
     }
     return mv;
@@ -419,7 +455,7 @@ bool cell_may_be_lit(const PanoramaFrame& frame, const LightLayer& light, const 
                      const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
                      int c, int r) {
     const double chord2 = 2.0 - 2.0 * std::cos(2 * kPi * (us[size_t(c + 1)] - us[size_t(c)]));
-    const double sag = 0.5 * chord2 * (1.0 + 3.0 * chord2 / 32.0), dy = ys[size_t(r + 1)] - ys[size_t(r)];
+    const double sag = 0.5 * chord2 * (1.0 + 3.0 * chord2 / 16.0), dy = ys[size_t(r + 1)] - ys[size_t(r)];
     double shift = 0;
     for (int k = 0; k < 2; ++k) {
         double d1 = 0, d2 = 0;
@@ -463,8 +499,8 @@ bool cell_on_screen(const CameraRays& rays, int width, int height, double u0, do
 // pair the cells light can fall on go to one piece, the others to a plain one (whole_rect: all lit).
 void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const LightLayer* light,
                  const std::vector<double>& us, const std::vector<double>& ys, const std::vector<double>& vs,
-                 const Span& cs, const Span& rs, bool whole_rect, bool span_trilinear, bool cull,
-                 const CameraRays& rays, int width, int height, ViewMesh* out) {
+                 const Span& cs, const Span& rs, const MeshOptions& options, const CameraRays& rays, int width,
+                 int height, ViewMesh* out) {
     const double alpha = 2.0 * glm::length(rays.up) / height;
     ViewMesh& mesh = *out;
     const int tile_index = rs.tile * pano.columns + cs.tile;
@@ -479,7 +515,7 @@ void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const 
         std::vector<char> cell_lit, cell_min, cell_off;
         for (int r = r0; r < r1; ++r)
             for (int c = cs.first; c < cs.last; ++c) {
-                const bool off = cull && !cell_on_screen(rays, width, height, us[size_t(c)], us[size_t(c + 1)],
+                const bool off = options.cull && !cell_on_screen(rays, width, height, us[size_t(c)], us[size_t(c + 1)],
                                                          ys[size_t(r)], ys[size_t(r + 1)]);
                 cell_off.push_back(off);
                 if (off) {
@@ -487,8 +523,8 @@ void emit_pieces(const PanoramaTexture& pano, const PanoramaFrame& frame, const 
                     cell_min.push_back(0);
                     continue;
                 }
-                cell_lit.push_back(span_lit && (whole_rect || cell_may_be_lit(frame, *light, cs, us, ys, vs, c, r)));
-                cell_min.push_back(rs.minifies && (span_trilinear || cell_minifies(pano, frame, alpha, rays, width, height,
+                cell_lit.push_back(span_lit && (options.whole_rect || cell_may_be_lit(frame, *light, cs, us, ys, vs, c, r)));
+                cell_min.push_back(rs.minifies && (options.span_trilinear || cell_minifies(pano, frame, alpha, rays, width, height,
                                                                                 us[size_t(c)], us[size_t(c + 1)],
                                                                                 ys[size_t(r)], ys[size_t(r + 1)], 0.98)));
             }
@@ -541,12 +577,12 @@ MeshVertex cap_vertex(float u, float y, float r) {
 } // namespace
 
 ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame, const CameraRays& rays, int width,
-                         int height, const LightLayer* light, double eps, bool whole_rect, bool span_trilinear,
-                         bool cull) {
+                         int height, const LightLayer* light, const MeshOptions& options) {
     ViewMesh mesh;
     const ViewRange range = view_range(pano, frame, rays, width, height);
     mesh.max_footprint = range.max_footprint;
-    const int n = column_count(pano, eps);
+    const double eps = options.max_error_texels;
+    const int n = options.columns > 0 ? options.columns : mesh_column_count(pano, frame, eps);
     // Column lines: the grid, the view's ends and every cut (seam, tile and light-map edges).
     std::vector<double> us{range.u0, range.u1}, cuts;
     for (int k = int(std::ceil(range.u0 * n)); k <= int(std::floor(range.u1 * n)); ++k) us.push_back(double(k) / n);
@@ -568,11 +604,11 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     std::vector<char> ucut(us.size(), 0);
     for (size_t i = 0; i < us.size(); ++i) ucut[i] = std::binary_search(cuts.begin(), cuts.end(), us[i]) ? 1 : 0;
 
-    // Rows to a sixteenth of the bound (1/1024 texel for v's remainder past the cubic): with the
-    // sag's own remainder the worst row error is then 0.0021 texel (ViewMesh.RowCorrection...),
-    // under what eps / 8 gave with the parabola alone (0.0024), at half the rows; at eps / 8 the
-    // sum passes 1/256 (issue 12's sixth round). The goldens need eps / 8 or finer (2/255 at eps).
-    std::vector<double> ys = row_grid(pano, frame, range, n, eps / 16), ycuts;
+    // Rows to an eighth of the bound (1/512 texel for v's remainder past the cubic and the sag
+    // term's, row_remainder): the worst row error is then 0.0020 texel (ViewMesh.RowCorrection...),
+    // as the 64-column mesh's at eps / 16 (issue 12's sixth round), with 58% of its cells at the
+    // test's first equirectangular view (483 against 839). The goldens need eps / 8 or finer.
+    std::vector<double> ys = row_grid(pano, frame, range, n, eps / 8), ycuts;
     // Cut where the view stops magnifying, so the pieces nearer the horizon sample bilinear.
     const double alpha = 2.0 * glm::length(rays.up) / height;
     const double y_mag = magnified_limit(pano, frame, alpha);
@@ -608,8 +644,7 @@ ViewMesh build_view_mesh(const PanoramaTexture& pano, const PanoramaFrame& frame
     const std::vector<Span> rows = row_spans(pano, frame, light, alpha, ys, ycut);
     for (const Span& rs : rows)
         for (const Span& cs : cols)
-            emit_pieces(pano, frame, light, us, ys, vs, cs, rs, whole_rect, span_trilinear, cull, rays, width, height,
-                        &mesh);
+            emit_pieces(pano, frame, light, us, ys, vs, cs, rs, options, rays, width, height, &mesh);
     // Caps: a fan over the same column lines as the mesh's edge row, so no crack between them.
     for (int side = 0; side < 2; ++side) {
         if (!(side == 0 ? range.cap_top : range.cap_bottom)) continue;

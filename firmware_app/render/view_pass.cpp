@@ -137,7 +137,7 @@ const GlProgram* ViewPass::program(const ViewProgramKey& key) {
         std::string error;
         const std::vector<std::string> fs = key.exact ? std::vector<std::string>{"projection.glsl", "view.frag.glsl"}
                                                       : std::vector<std::string>{"view_mesh.frag.glsl"};
-        if (!p->build(caps_, {"view_mesh.vert.glsl"}, fs, defines, {"a_pos", "a_tc", "a_ltc", "a_row", "a_kf", "a_pf", "a_lf"}, &error)) {
+        if (!p->build(caps_, {"view_mesh.vert.glsl"}, fs, defines, {"a_pos", "a_tc", "a_ltc", "a_row", "a_kf", "a_pf", "a_lf", "a_ck"}, &error)) {
             build_error_ = error;
             p.reset();
         }
@@ -173,7 +173,7 @@ void set_light_uniforms(const GlProgram& prog, const LightLayer& light, const Co
                 float(composite.colour.z));
 }
 
-constexpr GLuint kMeshAttributes = 7; // a_pos .. a_lf (view_mesh.vert.glsl)
+constexpr GLuint kMeshAttributes = 8; // a_pos .. a_ck (view_mesh.vert.glsl; GLES 2 promises 8)
 
 void mesh_attributes(size_t first_vertex) {
     const GLsizei stride = sizeof(MeshVertex);
@@ -185,6 +185,7 @@ void mesh_attributes(size_t first_vertex) {
     glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, ka));
     glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, pa));
     glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, la));
+    glVertexAttribPointer(7, 3, GL_FLOAT, GL_FALSE, stride, base + offsetof(MeshVertex, ku));
 }
 
 // The mesh's and the caps' program keys for a draw with or without a light.
@@ -285,9 +286,12 @@ bool ViewPass::draw(const PanoramaTexture& pano, const PanoramaFrame& frame_in, 
     rays.up = rotate_azimuth(rays.up, -frame_in.yaw_deg);
     PanoramaFrame frame = frame_in;
     frame.yaw_deg = 0.0;
-    const bool span_trilinear = probe_ == ViewProbe::span_trilinear || probe_ == ViewProbe::round4;
-    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light, kMeshMaxErrorTexels, whole_rect_,
-                                          span_trilinear, probe_ != ViewProbe::no_cull);
+    MeshOptions options;
+    options.whole_rect = whole_rect_;
+    options.span_trilinear = probe_ == ViewProbe::span_trilinear || probe_ == ViewProbe::round4;
+    options.cull = probe_ != ViewProbe::no_cull;
+    if (probe_ == ViewProbe::columns_64) options.columns = 64;
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, width, height, light, options);
     lit_cells_ = 0;
     for (const MeshPiece& piece : mesh.pieces)
         if (piece.lit) lit_cells_ += piece.index_count / 6;

@@ -110,8 +110,9 @@ TEST(ViewMesh, CulledMeshDrawsTheFullMeshsFrame) {
                                        << " view " << yaw << "," << pitch << "," << fov;
                     const CameraRays rays = camera_rays(clamp_camera(frame, cam, 192.0 / 108.0), 192.0 / 108.0);
                     auto cells = [&](bool cull) {
-                        const ViewMesh m = build_view_mesh(tex, frame, rays, 192, 108, nullptr, kMeshMaxErrorTexels,
-                                                           false, false, cull);
+                        MeshOptions options;
+                        options.cull = cull;
+                        const ViewMesh m = build_view_mesh(tex, frame, rays, 192, 108, nullptr, options);
                         long n = 0;
                         for (const MeshPiece& piece : m.pieces) n += piece.index_count / 6;
                         return n;

@@ -147,8 +147,9 @@ TEST_P(LitCells, GiveTheWholeRectanglesFrame) {
             std::printf("%s view %g,%g sun %+g: %d of %d cells lit\n", GetParam(), cam.yaw_deg, cam.pitch_deg, daz,
                         lit_cells, whole_cells);
         }
-    // Cylindrical: 2 of the 15 leave cells out; equirectangular: most.
-    EXPECT_GE(fewer, 2) << "the lit cells never left a cell of the rectangle out";
+    // Cylindrical: 1 of the 15 leaves cells out (2 with 64 columns a turn; since issue 12's eighth
+    // round a cell is 11.25 degrees wide); equirectangular: most.
+    EXPECT_GE(fewer, 1) << "the lit cells never left a cell of the rectangle out";
 }
 
 INSTANTIATE_TEST_SUITE_P(ViewLight, LitCells, testing::Values("scene.toml", "scene_equirect.toml"));

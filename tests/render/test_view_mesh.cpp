@@ -1,7 +1,9 @@
-// test_view_mesh.cpp: the view mesh's row correction on the CPU, without GL. Every cell has its
-// own four vertices with s and p at 0 or 1; inside a cell the shader's t = ty + ks s (1 - s) +
-// kq p (1 - p), interpolated as the rasteriser does on the planar facet, must match the panorama's
-// own v at the height the facet's point is seen at (y / rho), both projections.
+// test_view_mesh.cpp: the view mesh's per-pixel corrections on the CPU, without GL. Every cell has
+// its own four vertices with s and p at 0 or 1; inside a cell the shader's t = ty + ks g +
+// kq p (1 - p) and x = tx + ku (2 s - 1) k (k = s (1 - s), g = k (1 + kc k); view_mesh.h),
+// interpolated as the rasteriser does on the planar facet, must match the panorama's own v at the
+// height the facet's point is seen at (y / rho) and its own u at the point's azimuth, both
+// projections.
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
@@ -26,11 +28,17 @@ PanoramaTexture untiled(int w, int h) {
 
 double lerp(double a, double b, double t) { return a + (b - a) * t; }
 
-// The largest |t - v(y / rho)| in texels over interior points of every cell of the mesh.
-double worst_row_error(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& cam, int* cells) {
+struct MeshError {
+    double row = 0, azimuth = 0; // texels
+};
+
+// The largest |t - v(y / rho)| and |x - u(azimuth)| in texels over interior points of every cell
+// of the mesh.
+MeshError worst_mesh_error(const PanoramaTexture& pano, const PanoramaFrame& frame, const Camera& cam, int* cells,
+                           const MeshOptions& options = {}) {
     const CameraRays rays = camera_rays(cam, 16.0 / 9.0);
-    const ViewMesh mesh = build_view_mesh(pano, frame, rays, 1920, 1080, nullptr);
-    double worst = 0;
+    const ViewMesh mesh = build_view_mesh(pano, frame, rays, 1920, 1080, nullptr, options);
+    MeshError worst;
     for (const MeshPiece& piece : mesh.pieces) {
         EXPECT_EQ(piece.index_count % 6, 0);
         for (int c = 0; c < piece.index_count / 6; ++c) {
@@ -48,9 +56,15 @@ double worst_row_error(const PanoramaTexture& pano, const PanoramaFrame& frame, 
                     const double z = lerp(-std::cos(phi0), -std::cos(phi1), s);
                     const double y = lerp(v[0].y, v[2].y, p);
                     const double truth = mesh_v_of_y(frame, y / std::hypot(x, z));
-                    const double t = lerp(v[0].ty, v[2].ty, p) + lerp(v[0].ks, v[2].ks, p) * s * (1 - s) +
+                    const double k = s * (1 - s), g = k + v[0].kc * k * k;
+                    const double t = lerp(v[0].ty, v[2].ty, p) + lerp(v[0].ks, v[2].ks, p) * g +
                                      lerp(v[0].kq, v[2].kq, p) * p * (1 - p);
-                    worst = std::max(worst, std::abs(t - truth) * pano.height);
+                    worst.row = std::max(worst.row, std::abs(t - truth) * pano.height);
+                    // Untiled: tx is u less the piece's whole turns, as at its vertices.
+                    const double u = std::atan2(x, -z) / (2 * kPi) + 0.5;
+                    const double tx = lerp(v[0].tx, v[1].tx, s) + v[0].ku * (2 * s - 1) * k;
+                    const double du = u - tx - std::floor(u - tx + 0.5);
+                    worst.azimuth = std::max(worst.azimuth, std::abs(du) * pano.width);
                 }
         }
     }
@@ -76,15 +90,45 @@ TEST(ViewMesh, RowCorrectionMatchesTheSeenHeight) {
     };
     for (const Case& c : cases) {
         int cells = 0;
-        const double worst = worst_row_error(c.pano, c.frame, c.cam, &cells);
-        std::printf("%dx%d %s view %g,%g,%g: %d cells, worst row error %.5f texel\n", c.pano.width, c.pano.height,
-                    c.frame.projection == Projection::cylindrical ? "cyl" : "equirect", c.cam.yaw_deg, c.cam.pitch_deg,
-                    c.cam.vfov_deg, cells, worst);
+        const MeshError worst = worst_mesh_error(c.pano, c.frame, c.cam, &cells);
+        std::printf("%dx%d %s view %g,%g,%g: %d cells, %d columns a turn, worst row error %.5f texel, azimuth %.5f\n",
+                    c.pano.width, c.pano.height, c.frame.projection == Projection::cylindrical ? "cyl" : "equirect",
+                    c.cam.yaw_deg, c.cam.pitch_deg, c.cam.vfov_deg, cells,
+                    mesh_column_count(c.pano, c.frame, kMeshMaxErrorTexels), worst.row, worst.azimuth);
         EXPECT_GT(cells, 0);
-        // The float vertex data alone is good to about 1e-4 texel here; kMeshMaxErrorTexels is
-        // the azimuth's budget (1/64), the row must do better (llvmpipe's weights have 8 bits).
-        EXPECT_LT(worst, 1.0 / 256.0);
+        // The float vertex data alone is good to about 1e-4 texel here; the row must do better
+        // than 1/256 (llvmpipe's weights have 8 bits), the azimuth better than kMeshMaxErrorTexels.
+        EXPECT_LT(worst.row, 1.0 / 256.0);
+        EXPECT_LT(worst.azimuth, kMeshMaxErrorTexels);
     }
+}
+
+// The per-pixel terms are what let the columns be few: 16 columns a turn (2 x 8 on screen) stay
+// within the bound with them, and miss it without (the bench's view of the bundled room).
+TEST(ViewMesh, ChordTermsCorrectWideFacets) {
+    const PanoramaTexture pano = untiled(4096, 1956);
+    MeshOptions options;
+    options.columns = 16;
+    int cells = 0;
+    const MeshError wide = worst_mesh_error(pano, PanoramaFrame{}, Camera{-30, -12, 70}, &cells, options);
+    std::printf("16 columns: worst row error %.5f texel, azimuth %.5f\n", wide.row, wide.azimuth);
+    EXPECT_LT(wide.azimuth, kMeshMaxErrorTexels);
+    EXPECT_LT(wide.row, 1.0 / 64.0);
+    // Without the azimuth term, the chord's own error at 16 columns: 0.64 texel.
+    const ViewMesh mesh = build_view_mesh(pano, PanoramaFrame{}, camera_rays(Camera{-30, -12, 70}, 16.0 / 9.0), 1920,
+                                          1080, nullptr, options);
+    const double h = kPi / 16, x = 1.0 / std::sqrt(3.0);
+    const double chord = (std::atan(std::tan(h) * x) - h * x) / (2 * kPi) * pano.width;
+    EXPECT_GT(chord, 0.3);
+    int whole = 0; // cells a whole column wide (the view's ends and the cuts make narrower ones)
+    for (size_t i = 0; i + 3 < mesh.vertices.size(); i += 4) {
+        const MeshVertex& v = mesh.vertices[i];
+        if (std::abs(mesh.vertices[i + 1].u - v.u - 1.0 / 16) > 1e-6) continue;
+        ++whole;
+        EXPECT_NEAR(v.ku * x * (1 - x * x) / 4 * pano.width, chord, 0.005);
+    }
+    EXPECT_GT(whole, 0);
+    EXPECT_EQ(mesh_column_count(pano, PanoramaFrame{}, kMeshMaxErrorTexels), 32);
 }
 
 // GLES 3's flat constants (MeshVertex ka..pb) give, from the interpolated ty, what interpolating

@@ -72,6 +72,7 @@ enum class ViewProbe {
     round4,              // both
     rows_kept,           // a cylindrical panorama drawn with the row term too (before the seventh round)
     no_cull,             // every cell of the view's (u, y) range, off-screen ones too (before the sixth round)
+    columns_64,          // 64 columns a turn, as before the eighth round (the same picture: the terms correct both)
 };
 
 // Which of the view's programs a draw uses: the mesh's plain fetch or, with `exact`, the
