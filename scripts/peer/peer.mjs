@@ -289,8 +289,20 @@ const chromiumFlags = (size, mode) => ['--headless', '--no-sandbox', '--disable-
 
 // Is Chromium unpaced? One launch with the viewers' switches on a trivial page: a 320x180 WebGL
 // canvas cleared once per animation frame for a second. A paced Chromium gives 60 callbacks a
-// second; fewer than UNPACED_PROBE_MIN_FPS fails the run (the flags did not take).
+// second; fewer than UNPACED_PROBE_MIN_FPS fails the run (the flags did not take). A second
+// launch is tried first: the first launch after Chromium's install gave 0.8 a second (its
+// caches being built; 991 on the next launch, 2026-12-25).
 async function probeChromiumPacing() {
+  try {
+    return await probeChromiumPacingOnce();
+  } catch (e) {
+    if (!/still paced/.test(e.message)) throw e;
+    console.log(`peer: ${e.message}; launching Chromium once more`);
+    return await probeChromiumPacingOnce();
+  }
+}
+
+async function probeChromiumPacingOnce() {
   const size = { width: 320, height: 180 };
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'peer-chromium-'));
   const flags = chromiumFlags(size, 'unpaced');
