@@ -24,7 +24,7 @@ struct LightLayer;
 // Error allowed across a facet, in panorama texels (llvmpipe's bilinear weights have 8 bits, 1/256
 // of a texel). With the azimuth's cubic and the sag's second-order term corrected per pixel (see
 // MeshVertex) what is left is fifth order in the azimuth and third in the sag, so a 4096-wide
-// panorama needs only 32 columns a turn (0.0001 texel of azimuth; column_count in view_mesh.cpp):
+// panorama needs only 32 columns a turn (0.0001 texel of azimuth; mesh_column_count):
 // wide facets, which llvmpipe rasterises with few partly covered 4x4 blocks (each of those is
 // shaded once per triangle touching it; issue 12's eighth round: 64 to 32 columns took 5% off the
 // 1080p view).
