@@ -4,7 +4,8 @@ hwsim lane (docs/hwsim.md). Prints one line per finding; exits 1 on the first fa
 
   check_trace.py TRACE [--plateaus 0,10:az,3:az,27:az,-3:az,2:el] [--min-plateau-s 0.3]
                  [--deg-per-detent 2] [--el-limits -5,85] [--disconnects N]
-                 [--max-disconnect-s S] [--present] [--refresh-hz HZ] [--min-frames N]
+                 [--max-disconnect-s S] [--present] [--refresh-hz HZ] [--unpaced-hz HZ]
+                 [--min-frames N]
 
 Checks:
 - every line is JSON with the contract keys; frames count up by one; t never goes back;
@@ -22,6 +23,10 @@ Checks:
 - --refresh-hz HZ: frames begin 1/HZ apart (median within 5%), and over the frames whose
   render_ms is under 80% of the refresh period the median present interval is within 15% of 1/HZ
   (single intervals vary by the render time's jitter where the driver has no vblank interrupt).
+- --unpaced-hz HZ (a `--clock unpaced` run on a mode of HZ whose driver completes flips at once,
+  bochs: no vblank interrupt): the frames do not wait for the refresh: each begins right after the
+  previous frame's flip event (median gap under 10% of 1/HZ) and they begin under half of 1/HZ
+  apart (median); the real clock would begin them 1/HZ apart.
 """
 import argparse
 import json
@@ -111,6 +116,23 @@ def check_present(records, refresh_hz):
     print("check_trace: ok: the present interval follows the refresh")
 
 
+def check_unpaced(records, hz):
+    period = 1.0 / hz
+    shown = [r.get("present_t") for r in records]
+    gaps = sorted(records[i]["t"] - shown[i - 1] for i in range(1, len(records)) if shown[i - 1] is not None)
+    starts = sorted(records[i]["t"] - records[i - 1]["t"] for i in range(1, len(records)))
+    if len(gaps) < 4:
+        fail(f"only {len(gaps)} frames after a presented one (need 4)")
+    gap, start = gaps[len(gaps) // 2], starts[len(starts) // 2]
+    print(f"check_trace: unpaced: a frame begins {gap * 1e3:.2f} ms after the previous flip's event "
+          f"(median), frames {start * 1e3:.2f} ms apart (median); the mode's refresh is {period * 1e3:.2f} ms")
+    if gap > 0.1 * period:
+        fail(f"frames begin {gap * 1e3:.2f} ms after the previous flip (median): the unpaced clock waited")
+    if start > 0.5 * period:
+        fail(f"frames begin {start * 1e3:.2f} ms apart (median), paced like the {period * 1e3:.2f} ms refresh")
+    print("check_trace: ok: unpaced, each frame right after the previous flip")
+
+
 def angle_diff(a, b):
     return (a - b + 180.0) % 360.0 - 180.0
 
@@ -127,6 +149,7 @@ def main():
     ap.add_argument("--tolerance-deg", type=float, default=0.1)
     ap.add_argument("--present", action="store_true")
     ap.add_argument("--refresh-hz", type=float)
+    ap.add_argument("--unpaced-hz", type=float)
     ap.add_argument("--min-frames", type=int, default=1)
     args = ap.parse_args()
 
@@ -135,6 +158,8 @@ def main():
         fail(f"{len(records)} frames, expected at least {args.min_frames}")
     if args.present or args.refresh_hz:
         check_present(records, args.refresh_hz)
+    if args.unpaced_hz:
+        check_unpaced(records, args.unpaced_hz)
     want = []
     for i, item in enumerate((args.plateaus or "").split(",") if args.plateaus else []):
         value, _, axis = item.partition(":")

@@ -237,7 +237,9 @@ if(DRM_FOUND AND PANOLIGHT_HAVE_KMS)
   # A 0.5 Hz mode: under TCG a 320x240 frame takes 0.1-2.6 s on the loaded machine, and QEMU's
   # EDID offers nothing smaller (xres=160 or 64 are refused), so the render is faster than the
   # refresh only this way. 7 frames: 5 intervals for check_trace.py's 4 (12 cost 11 s more).
-  hwsim_add_kms_boot(pacing bochs 320x240,xmax=640,ymax=480,refresh_rate=500 "kms_pacing=pacing"
+  # kms_unpaced: the same with --clock unpaced: frames at the render's pace (bochs flips at once).
+  hwsim_add_kms_boot(pacing bochs 320x240,xmax=640,ymax=480,refresh_rate=500
+                     "kms_pacing=pacing;kms_unpaced=unpaced"
                      HWSIM_KMS_MODE=320x240 HWSIM_KMS_FRAMES=7)
 endif()
 

@@ -17,9 +17,12 @@
 #            presenting; then the first is killed (SIGKILL): the kernel restores the console
 #   badmode  a mode the connector lacks, then a connector that does not exist: a clear error,
 #            exit 1, the console untouched
-#   pacing, hd, enomem: one player run to its end (--frames), one row each in frames_table:
+#   pacing, unpaced, hd, enomem: one player run to its end (--frames), one row each in frames_table:
 #   pacing   the configured connector and mode: exit 0, the console restored; present_t rises, one
 #            flip in flight, no EBUSY, the interval follows the mode's refresh
+#   unpaced  as pacing, with --clock unpaced (a frame whenever the display takes one): bochs has no
+#            vblank interrupt and completes each flip at once, so the frames follow each other at
+#            the render's pace, each begun right after the previous flip's event, not a refresh apart
 #   hd       drm_mode 1920x1080 (the device needs vgamem for two such buffers, kms_host.sh): it
 #            modesets, flips and exits 0, the console restored
 #   enomem   a second device, bochs with its default 16 MB of vgamem (HWSIM_KMS_EXTRA_DEVICE),
@@ -185,6 +188,7 @@ frames_table() {
   local mode=${HWSIM_KMS_MODE:-320x240} n=${HWSIM_KMS_FRAMES:-12}
   cat <<EOF
 pacing|drm_connector=$connector drm_mode=$mode|$n|0|kms: $connector, $mode@|after a normal exit|--present --refresh-hz @REFRESH@ --min-frames $n
+unpaced|drm_connector=$connector drm_mode=$mode|$n|0|kms: $connector, $mode@|after a normal exit (unpaced)|--present --unpaced-hz @REFRESH@ --min-frames $n
 hd|drm_connector=$connector drm_mode=1920x1080|3|0|kms: $connector, 1920x1080@|after a normal exit at 1920x1080|--present --min-frames 3
 enomem|drm_device=/dev/dri/card1 drm_mode=1920x1080|3|1|kms: Virtual-[0-9]+, 1920x1080@[0-9.]+, CRTC [0-9]+, atomic|-|
 EOF
@@ -234,8 +238,10 @@ run_scenario() { # SCENARIO (in a subshell, work=$HWSIM_WORK/SCENARIO: hwsim_fai
   [ "${PANOLIGHT_KMS_LEGACY:-}" = 1 ] && method=legacy
   hwsim_write_config "$work/hwsim.toml"
   # The view and light the host's reference frame uses too: a static picture.
+  local clock=real
+  [ "$scenario" = unpaced ] && clock=unpaced
   player_args=(run --config "$work/hwsim.toml" --scene "$top/scene.toml" --display kms --input none
-               --clock real --yaw 30 --pitch -10)
+               --clock "$clock" --yaw 30 --pitch -10)
   trap 'touch "$work/release"; [ -n "${pid:-}" ] && kill -KILL "$pid" 2>/dev/null; true' EXIT
   case "$scenario" in
     screen|fail) screen_scenario ;;
