@@ -6,5 +6,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/setup.sh"
+# As the kiosk's systemd unit: glibc's large blocks on transparent huge pages where the kernel
+# offers them, a faster start (docs/performance.md, "Start-up"); kept if the caller set its own.
+export GLIBC_TUNABLES=${GLIBC_TUNABLES:-glibc.malloc.hugetlb=1}
 exec "$here/build/firmware_app/panolight" run --display auto --demo \
   --headless-out "$here/out/demo" "$@"

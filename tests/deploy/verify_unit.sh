@@ -17,7 +17,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 exec_line=$(grep '^ExecStart=' "$unit") || fail "$unit has no ExecStart="
 [[ "$exec_line" == "ExecStart=$expected_exec run --config "* ]] || fail "$unit: '$exec_line' does not run $expected_exec run --config ..."
 for key in Type=notify WatchdogSec= "ExecReload=/bin/kill -HUP" Restart=on-failure User=panolight ProtectSystem=strict NoNewPrivileges=yes \
-           "RestrictAddressFamilies=AF_UNIX AF_NETLINK" IPAddressDeny=any DevicePolicy=closed "DeviceAllow=char-drm rw"; do
+           "RestrictAddressFamilies=AF_UNIX AF_NETLINK" IPAddressDeny=any DevicePolicy=closed "DeviceAllow=char-drm rw" \
+           "Environment=GLIBC_TUNABLES=glibc.malloc.hugetlb=1"; do
     grep -q "^$key" "$unit" || fail "$unit: no line starting with '$key'"
 done
 
